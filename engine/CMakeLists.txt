@@ -1,0 +1,28 @@
+# Warnings for every target of the project, linked privately.
+add_library(mathchan_warnings INTERFACE)
+target_compile_options(mathchan_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+
+configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
+add_library(mathchan_engine SHARED
+  src/atomic_file.cpp
+  src/channel.cpp
+  src/dataset.cpp
+  src/error.cpp
+  src/plugin.cpp
+  src/registry.cpp
+  src/time_base.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+)
+add_library(mathchan::engine ALIAS mathchan_engine)
+target_include_directories(mathchan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
+target_link_libraries(mathchan_engine
+  PUBLIC Eigen3::Eigen
+  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA nlohmann_json::nlohmann_json
+          ${CMAKE_DL_LIBS} Threads::Threads mathchan_warnings)
+set_target_properties(mathchan_engine PROPERTIES OUTPUT_NAME mathchan)
+
+add_subdirectory(cli)

@@ -1,0 +1,11 @@
+#include "commands.hpp"
+
+namespace mathchan::cli {
+
+std::vector<Command> all_commands() {
+  return {
+      operators_command(),
+  };
+}
+
+}  // namespace mathchan::cli

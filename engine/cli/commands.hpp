@@ -1,0 +1,10 @@
+#pragma once
+
+#include "command.hpp"
+
+namespace mathchan::cli {
+
+// One factory per sub-command, each in its own <name>_command.cpp.
+Command operators_command();
+
+}  // namespace mathchan::cli

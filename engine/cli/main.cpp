@@ -1,0 +1,93 @@
+// The composition root: makes the Registry, registers the built-in operator groups, loads plugin
+// folders and dispatches the sub-command.
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "mathchan/error.hpp"
+#include "mathchan/plugin.hpp"
+#include "mathchan/version.hpp"
+#include "signal/register_signal.hpp"
+
+namespace {
+
+using mathchan::ExitCode;
+
+void register_builtins(mathchan::Registry& registry) { mathchan::register_signal(registry); }
+
+std::vector<std::string> plugin_path_from_environment() {
+  std::vector<std::string> folders;
+  const char* value = std::getenv("MATHCHAN_PLUGIN_PATH");
+  if (value == nullptr) return folders;
+  std::stringstream stream(value);
+  std::string folder;
+  while (std::getline(stream, folder, ':')) {
+    if (!folder.empty()) folders.push_back(folder);
+  }
+  return folders;
+}
+
+int run(int argc, char** argv) {
+  mathchan::Registry registry;
+  mathchan::cli::Context context{registry, std::cout, std::cerr};
+
+  CLI::App app{fmt::format("mathchan {}: maths channels, operators and test workflows for "
+                           "vehicle GPS/IMU logs",
+                           mathchan::version())};
+  app.name("mathchan");
+  app.set_version_flag("--version", std::string(mathchan::version()));
+  app.require_subcommand(1);
+  app.fallthrough();
+  std::vector<std::string> plugin_dirs;
+  app.add_option("--plugin-dir", plugin_dirs, "Load operator plugins (*.so) from this folder")
+      ->type_name("DIR");
+  app.add_flag("-q,--quiet", context.quiet, "Print only results and errors");
+  app.add_flag("-v,--verbose", context.verbose, "Print more diagnostics on stderr");
+  app.footer("Run 'mathchan COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
+
+  std::vector<std::pair<CLI::App*, mathchan::cli::Action>> actions;
+  for (auto& command : mathchan::cli::all_commands()) {
+    CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    actions.emplace_back(sub, command.define(*sub, context));
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : static_cast<int>(ExitCode::kUsage);
+  }
+
+  register_builtins(registry);
+  std::vector<std::string> folders = plugin_dirs;
+  for (auto& folder : plugin_path_from_environment()) folders.push_back(std::move(folder));
+  for (const auto& folder : folders) {
+    for (const auto& warning : mathchan::load_plugin_directory(folder, registry)) {
+      std::cerr << "mathchan: warning: " << warning << '\n';
+    }
+  }
+
+  for (auto& [sub, action] : actions) {
+    if (sub->parsed()) return action();
+  }
+  return static_cast<int>(ExitCode::kUsage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const mathchan::Error& e) {
+    std::cerr << "mathchan: error: " << e.what() << '\n';
+    return static_cast<int>(e.exit_code());
+  } catch (const std::exception& e) {
+    std::cerr << "mathchan: internal error: " << e.what()
+              << "\nplease report this with the command line and input that caused it\n";
+    return static_cast<int>(ExitCode::kInternal);
+  }
+}

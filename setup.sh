@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Sets up mathchan on Debian 12: installs the missing Debian packages, configures and builds.
+#   ./setup.sh         set up, then run the demo job on the bundled default input
+#   ./setup.sh test    set up, then run the whole test suite
+#   ./setup.sh build   set up only
+# Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc).
+set -euo pipefail
+
+cd "$(dirname "$0")"
+mode="${1:-demo}"
+build_dir="${BUILD_DIR:-build}"
+build_type="${BUILD_TYPE:-Release}"
+jobs="${JOBS:-$(nproc)}"
+
+packages=(
+  g++ cmake ninja-build pkg-config
+  libeigen3-dev libmuparser-dev liblua5.4-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev libfast-float-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >&2
+cmake --build "$build_dir" -j "$jobs" >&2
+
+case "$mode" in
+  demo)
+    echo "setup: built $build_dir/bin/mathchan; demo job:" >&2
+    "$build_dir/bin/mathchan" operators
+    ;;
+  test)
+    ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure
+    ;;
+  build) ;;
+  *)
+    echo "setup: unknown mode '$mode'; use demo, test or build" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+# Folder of the real logs and reference numbers beside the checkout (read-only; tests that need
+# it say so and skip when it is absent).
+set(MATHCHAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder with data and reference")
+
+add_library(mathchan_test_support STATIC support/test_paths.cpp support/run_cli.cpp)
+target_include_directories(mathchan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mathchan_test_support PRIVATE
+  MATHCHAN_SHARED_DIR="${MATHCHAN_SHARED_DIR}"
+  MATHCHAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MATHCHAN_CLI="$<TARGET_FILE:mathchan>"
+  MATHCHAN_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}/plugins")
+target_link_libraries(mathchan_test_support PUBLIC mathchan::engine GTest::gtest GTest::gmock
+                                                   nlohmann_json::nlohmann_json
+                                             PRIVATE fmt::fmt mathchan_warnings)
+add_dependencies(mathchan_test_support mathchan)
+
+# mathchan_test(NAME SOURCES... [LIBS ...]): one executable per unit, discovered by ctest.
+function(mathchan_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE mathchan_test_support GTest::gtest_main fmt::fmt
+                                        mathchan_warnings ${ARG_LIBS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+mathchan_test(time_base_test SOURCES unit/time_base_test.cpp)
+mathchan_test(channel_test SOURCES unit/channel_test.cpp)
+mathchan_test(dataset_test SOURCES unit/dataset_test.cpp)
+mathchan_test(registry_test SOURCES unit/registry_test.cpp)
+mathchan_test(error_test SOURCES unit/error_test.cpp)
+mathchan_test(atomic_file_test SOURCES unit/atomic_file_test.cpp)
+mathchan_test(plugin_loader_test SOURCES unit/plugin_loader_test.cpp)
+add_dependencies(plugin_loader_test mathchan_signal_module)
+mathchan_test(derivative_test SOURCES plugins/derivative_test.cpp LIBS mathchan::signal)
+mathchan_test(cli_test SOURCES cli/cli_test.cpp)

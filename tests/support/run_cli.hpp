@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mathchan::test {
+
+/// What one run of the real mathchan executable produced.
+struct CliResult {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+/// Runs the built mathchan binary with `args` (no shell), optional environment additions
+/// ("NAME=value") and standard input closed.
+[[nodiscard]] CliResult run_cli(const std::vector<std::string>& args,
+                                const std::vector<std::string>& env = {});
+
+/// Path of the built mathchan binary.
+[[nodiscard]] std::string cli_path();
+
+}  // namespace mathchan::test
