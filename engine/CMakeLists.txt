@@ -14,6 +14,7 @@ add_library(mathchan_engine SHARED
   src/plugin.cpp
   src/registry.cpp
   src/time_base.cpp
+  src/units.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 add_library(mathchan::engine ALIAS mathchan_engine)

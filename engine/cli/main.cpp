@@ -4,8 +4,8 @@
 #include <iostream>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "command.hpp"
 #include "mathchan/error.hpp"
@@ -35,9 +35,10 @@ int run(int argc, char** argv) {
   mathchan::Registry registry;
   mathchan::cli::Context context{registry, std::cout, std::cerr};
 
-  CLI::App app{fmt::format("mathchan {}: maths channels, operators and test workflows for "
-                           "vehicle GPS/IMU logs",
-                           mathchan::version())};
+  CLI::App app{
+      fmt::format("mathchan {}: maths channels, operators and test workflows for "
+                  "vehicle GPS/IMU logs",
+                  mathchan::version())};
   app.name("mathchan");
   app.set_version_flag("--version", std::string(mathchan::version()));
   app.require_subcommand(1);

@@ -31,8 +31,8 @@ nlohmann::json to_json(const Operator& op) {
                       {"default", to_json(param.default_value)},
                       {"description", param.description}});
   }
-  return {{"name", info.name},     {"group", info.group},   {"summary", info.summary},
-          {"inputs", inputs},      {"parameters", params},  {"output_unit", info.output_unit},
+  return {{"name", info.name},  {"group", info.group},  {"summary", info.summary},
+          {"inputs", inputs},   {"parameters", params}, {"output_unit", info.output_unit},
           {"origin", op.origin}};
 }
 
@@ -53,7 +53,8 @@ Command operators_command() {
               }
               if (*json) {
                 nlohmann::json list = nlohmann::json::array();
-                for (const auto& name : registry.names()) list.push_back(to_json(*registry.find(name)));
+                for (const auto& name : registry.names())
+                  list.push_back(to_json(*registry.find(name)));
                 context.out << list.dump(2) << '\n';
                 return 0;
               }

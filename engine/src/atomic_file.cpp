@@ -35,8 +35,7 @@ std::string temporary_name(const std::filesystem::path& target) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path,
-                           const std::function<void(std::ostream&)>& write,
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
                            const std::vector<std::string>& inputs) {
   for (const auto& input : inputs) {
     if (input == path || same_file(input, path)) throw OutputError::WouldOverwriteInput(path);

@@ -9,9 +9,10 @@ namespace mathchan {
 void Dataset::add(ChannelPtr channel) {
   if (!channel) throw GraphError("cannot add a null channel to a dataset");
   if (index_.contains(channel->name())) {
-    throw GraphError(fmt::format("channel '{}' is already defined in '{}'; channel names must be "
-                                 "unique",
-                                 channel->name(), metadata_.source_path));
+    throw GraphError(
+        fmt::format("channel '{}' is already defined in '{}'; channel names must be "
+                    "unique",
+                    channel->name(), metadata_.source_path));
   }
   index_.emplace(channel->name(), channels_.size());
   channels_.push_back(std::move(channel));

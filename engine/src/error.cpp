@@ -16,7 +16,8 @@ std::string SourceLocation::str() const {
   return out;
 }
 
-Error::Error(const std::string& message, ExitCode code) : std::runtime_error(message), code_(code) {}
+Error::Error(const std::string& message, ExitCode code)
+    : std::runtime_error(message), code_(code) {}
 
 FileError FileError::CannotOpen(std::string_view path, std::string_view reason) {
   return FileError(fmt::format("cannot open '{}': {}", path, reason));
@@ -32,9 +33,8 @@ OutputError OutputError::CannotWrite(std::string_view path, std::string_view rea
 }
 
 OutputError OutputError::WouldOverwriteInput(std::string_view path) {
-  return OutputError(
-      fmt::format("refusing to write '{}': it is one of the inputs; choose another output path",
-                  path));
+  return OutputError(fmt::format(
+      "refusing to write '{}': it is one of the inputs; choose another output path", path));
 }
 
 GraphError GraphError::Cycle(const std::vector<std::string>& names) {
@@ -44,9 +44,10 @@ GraphError GraphError::Cycle(const std::vector<std::string>& names) {
     chain += name;
   }
   if (!names.empty()) chain += " -> " + names.front();
-  return GraphError(fmt::format("channel definitions form a cycle: {}; break it by renaming or "
-                                "removing one definition",
-                                chain));
+  return GraphError(
+      fmt::format("channel definitions form a cycle: {}; break it by renaming or "
+                  "removing one definition",
+                  chain));
 }
 
 OperatorError OperatorError::UnknownOperator(std::string_view name,
@@ -56,8 +57,8 @@ OperatorError OperatorError::UnknownOperator(std::string_view name,
 }
 
 OperatorError OperatorError::DuplicateOperator(std::string_view name) {
-  return OperatorError(fmt::format(
-      "operator '{}' is already registered; each operator needs a unique name", name));
+  return OperatorError(
+      fmt::format("operator '{}' is already registered; each operator needs a unique name", name));
 }
 
 OperatorError OperatorError::UnknownParameter(std::string_view op, std::string_view param,

@@ -24,16 +24,17 @@ void load_plugin(const std::string& path, Registry& registry) {
   void* abi_symbol = dlsym(raw, kPluginAbiSymbol);
   void* register_symbol = dlsym(raw, kPluginRegisterSymbol);
   if (abi_symbol == nullptr || register_symbol == nullptr) {
-    throw PluginError(fmt::format("plugin '{}' does not export '{}'; build it with "
-                                  "MATHCHAN_DEFINE_PLUGIN from mathchan/plugin.hpp",
-                                  path, abi_symbol == nullptr ? kPluginAbiSymbol
-                                                              : kPluginRegisterSymbol));
+    throw PluginError(
+        fmt::format("plugin '{}' does not export '{}'; build it with "
+                    "MATHCHAN_DEFINE_PLUGIN from mathchan/plugin.hpp",
+                    path, abi_symbol == nullptr ? kPluginAbiSymbol : kPluginRegisterSymbol));
   }
   const int abi = reinterpret_cast<AbiFn>(abi_symbol)();
   if (abi != kPluginAbiVersion) {
-    throw PluginError(fmt::format("plugin '{}' was built for ABI version {}, this mathchan has "
-                                  "version {}; rebuild the plugin against this mathchan",
-                                  path, abi, kPluginAbiVersion));
+    throw PluginError(
+        fmt::format("plugin '{}' was built for ABI version {}, this mathchan has "
+                    "version {}; rebuild the plugin against this mathchan",
+                    path, abi, kPluginAbiVersion));
   }
   // Register into a scratch registry first so a throwing or clashing plugin changes nothing.
   Registry scratch;
@@ -44,9 +45,10 @@ void load_plugin(const std::string& path, Registry& registry) {
   }
   for (const auto& name : scratch.names()) {
     if (registry.contains(name)) {
-      throw PluginError(fmt::format("plugin '{}' registers operator '{}', which is already "
-                                    "registered; rename it in the plugin",
-                                    path, name));
+      throw PluginError(
+          fmt::format("plugin '{}' registers operator '{}', which is already "
+                      "registered; rename it in the plugin",
+                      path, name));
     }
   }
   for (const auto& name : scratch.names()) {
@@ -62,7 +64,8 @@ std::vector<std::string> load_plugin_directory(const std::string& directory, Reg
   std::vector<std::string> warnings;
   std::error_code ec;
   if (!fs::is_directory(directory, ec)) {
-    warnings.push_back(fmt::format("plugin folder '{}' does not exist or is not a folder", directory));
+    warnings.push_back(
+        fmt::format("plugin folder '{}' does not exist or is not a folder", directory));
     return warnings;
   }
   std::vector<std::string> files;

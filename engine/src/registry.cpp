@@ -24,8 +24,8 @@ const std::string& Parameters::text(std::string_view name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) throw OperatorError(fmt::format("missing parameter '{}'", name));
   if (const auto* value = std::get_if<std::string>(&it->second)) return *value;
-  throw OperatorError(fmt::format("parameter '{}' must be a text, got {}", name,
-                                  std::get<double>(it->second)));
+  throw OperatorError(
+      fmt::format("parameter '{}' must be a text, got {}", name, std::get<double>(it->second)));
 }
 
 std::string to_string(const ParamValue& value) {
@@ -102,12 +102,10 @@ OperatorResult Registry::call(std::string_view name, std::vector<ChannelPtr> inp
       throw OperatorError::UnknownParameter(name, key, nearest_names(key, known));
     }
     if (spec->default_value.index() != value.index()) {
-      throw OperatorError(fmt::format("operator '{}': parameter '{}' must be a {}, got '{}'", name,
-                                      key,
-                                      std::holds_alternative<double>(spec->default_value)
-                                          ? "number"
-                                          : "text",
-                                      to_string(value)));
+      throw OperatorError(
+          fmt::format("operator '{}': parameter '{}' must be a {}, got '{}'", name, key,
+                      std::holds_alternative<double>(spec->default_value) ? "number" : "text",
+                      to_string(value)));
     }
     args.params.set(key, value);
   }
@@ -131,17 +129,17 @@ std::string Registry::markdown() const {
       if (!info.inputs.empty()) {
         out += "\n| input | unit | description |\n|---|---|---|\n";
         for (const auto& input : info.inputs) {
-          out += fmt::format("| `{}`{} | {} | {} |\n", input.name,
-                             input.optional ? " (optional)" : "",
-                             input.unit.empty() ? "any" : input.unit, input.description);
+          out +=
+              fmt::format("| `{}`{} | {} | {} |\n", input.name, input.optional ? " (optional)" : "",
+                          input.unit.empty() ? "any" : input.unit, input.description);
         }
       }
       if (!info.params.empty()) {
         out += "\n| parameter | unit | default | description |\n|---|---|---|---|\n";
         for (const auto& param : info.params) {
           out += fmt::format("| `{}` | {} | `{}` | {} |\n", param.name,
-                             param.unit.empty() ? "-" : param.unit,
-                             to_string(param.default_value), param.description);
+                             param.unit.empty() ? "-" : param.unit, to_string(param.default_value),
+                             param.description);
         }
       }
       if (!info.output_unit.empty()) {

@@ -30,7 +30,8 @@ TimeBasePtr TimeBase::create(std::vector<double> seconds, std::optional<double> 
 
 TimeBasePtr TimeBase::uniform(std::size_t count, double rate_hz, double start) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
-    throw OperatorError(fmt::format("sample rate must be a positive number of Hz, got {}", rate_hz));
+    throw OperatorError(
+        fmt::format("sample rate must be a positive number of Hz, got {}", rate_hz));
   }
   std::vector<double> seconds(count);
   for (std::size_t i = 0; i < count; ++i) seconds[i] = start + static_cast<double>(i) / rate_hz;

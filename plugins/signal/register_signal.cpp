@@ -4,8 +4,6 @@
 
 namespace mathchan {
 
-void register_signal(Registry& registry) {
-  registry.add(signal::derivative_operator());
-}
+void register_signal(Registry& registry) { registry.add(signal::derivative_operator()); }
 
 }  // namespace mathchan

@@ -94,7 +94,8 @@ TEST(CliPlugins, BrokenPluginFolderIsAWarningAndTheRestWorks) {
 
 TEST(CliPlugins, PluginPathFromEnvironmentIsLoaded) {
   // The built signal module duplicates the linked-in group: loading it must warn, not fail.
-  const auto r = run_cli({"operators"}, {"MATHCHAN_PLUGIN_PATH=" + mathchan::test::plugin_build_dir()});
+  const auto r =
+      run_cli({"operators"}, {"MATHCHAN_PLUGIN_PATH=" + mathchan::test::plugin_build_dir()});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.err, HasSubstr("which is already registered"));
 }

@@ -24,7 +24,7 @@ namespace mathchan::test {
 }  // namespace mathchan::test
 
 /// Skips the current test, saying why, when shared/ is not beside the checkout.
-#define MATHCHAN_REQUIRE_SHARED(value)                                                    \
-  if (!(value)) {                                                                         \
+#define MATHCHAN_REQUIRE_SHARED(value)                                                      \
+  if (!(value)) {                                                                           \
     GTEST_SKIP() << "shared/ (real logs and reference numbers) is not beside the checkout"; \
   }

@@ -46,8 +46,7 @@ TEST(Channel, RejectsSizeMismatchWithCounts) {
     (void)Channel::create(info("yaw"), TimeBase::uniform(3, 10.0), {1.0, 2.0});
     FAIL() << "expected an error";
   } catch (const OperatorError& e) {
-    EXPECT_THAT(e.what(),
-                HasSubstr("channel 'yaw' has 2 values but its time base has 3 samples"));
+    EXPECT_THAT(e.what(), HasSubstr("channel 'yaw' has 2 values but its time base has 3 samples"));
   }
 }
 

@@ -33,7 +33,8 @@ TEST(PluginLoader, DuplicateOperatorLeavesRegistryUnchanged) {
     mathchan::load_plugin(signal_module(), registry);
     FAIL() << "expected an error";
   } catch (const PluginError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("registers operator 'derivative', which is already registered"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("registers operator 'derivative', which is already registered"));
   }
   EXPECT_EQ(registry.size(), before);
 }

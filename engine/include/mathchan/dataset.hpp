@@ -24,7 +24,7 @@ struct FileMetadata {
   std::vector<std::string> header_lines;  ///< e.g. the "File created on ..." line
   std::vector<std::string> comments;      ///< free text of a [comments] section
   std::vector<RawSection> unknown_sections;
-  std::vector<std::string> warnings;      ///< everything the reader noticed and repaired
+  std::vector<std::string> warnings;  ///< everything the reader noticed and repaired
   std::map<std::string, std::string> attributes;
 };
 

@@ -90,8 +90,7 @@ class MATHCHAN_API OperatorError : public Error {
   static OperatorError DuplicateOperator(std::string_view name);
   static OperatorError UnknownParameter(std::string_view op, std::string_view param,
                                         const std::vector<std::string>& nearest);
-  static OperatorError WrongInputCount(std::string_view op, std::size_t expected,
-                                       std::size_t got);
+  static OperatorError WrongInputCount(std::string_view op, std::size_t expected, std::size_t got);
 };
 
 /// A plugin could not be loaded.

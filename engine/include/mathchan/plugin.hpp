@@ -30,11 +30,11 @@ MATHCHAN_API void load_plugin(const std::string& path, Registry& registry);
 
 }  // namespace mathchan
 
-#define MATHCHAN_DEFINE_PLUGIN(register_fn)                                               \
-  extern "C" __attribute__((visibility("default"))) int mathchan_plugin_abi_version() {   \
-    return ::mathchan::kPluginAbiVersion;                                                 \
-  }                                                                                       \
-  extern "C" __attribute__((visibility("default"))) void mathchan_plugin_register(        \
-      ::mathchan::Registry& registry) {                                                   \
-    register_fn(registry);                                                                \
+#define MATHCHAN_DEFINE_PLUGIN(register_fn)                                             \
+  extern "C" __attribute__((visibility("default"))) int mathchan_plugin_abi_version() { \
+    return ::mathchan::kPluginAbiVersion;                                               \
+  }                                                                                     \
+  extern "C" __attribute__((visibility("default"))) void mathchan_plugin_register(      \
+      ::mathchan::Registry& registry) {                                                 \
+    register_fn(registry);                                                              \
   }

@@ -66,7 +66,8 @@ class MATHCHAN_API Parameters {
 
 /// The arguments of one operator call.
 struct OperatorArgs {
-  std::vector<ChannelPtr> inputs;  ///< in the order of OperatorInfo::inputs; optional ones may be null
+  std::vector<ChannelPtr>
+      inputs;  ///< in the order of OperatorInfo::inputs; optional ones may be null
   Parameters params;
 };
 
@@ -117,9 +118,9 @@ class MATHCHAN_API Registry {
 
   /// Fills defaults, rejects unknown parameter names (with the nearest names) and a wrong
   /// number of inputs, then calls the operator.
-  [[nodiscard]] OperatorResult call(std::string_view name, std::vector<ChannelPtr> inputs,
-                                    const std::map<std::string, ParamValue, std::less<>>& params =
-                                        {}) const;
+  [[nodiscard]] OperatorResult call(
+      std::string_view name, std::vector<ChannelPtr> inputs,
+      const std::map<std::string, ParamValue, std::less<>>& params = {}) const;
 
   /// Keeps a loaded library alive as long as the registry (and so its operators) lives.
   void keep_alive(std::shared_ptr<void> library) { libraries_.push_back(std::move(library)); }
