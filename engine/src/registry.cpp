@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "mathchan/error.hpp"
+#include "mathchan/units.hpp"
 
 namespace mathchan {
 
@@ -74,6 +75,32 @@ std::vector<std::string> Registry::names() const {
   return out;
 }
 
+namespace {
+
+// An input whose unit differs from the one the operator expects is converted; an input without
+// a unit (or with a unit mathchan does not know) is taken to be in the expected unit.
+ChannelPtr to_expected_unit(std::string_view op, const InputSpec& spec, const ChannelPtr& input) {
+  if (spec.unit.empty() || input->unit().empty() || input->unit() == spec.unit ||
+      !parse_unit(input->unit())) {
+    return input;
+  }
+  UnitConversion conversion;
+  try {
+    conversion = unit_conversion(input->unit(), spec.unit);
+  } catch (const OperatorError& e) {
+    throw OperatorError(fmt::format("operator '{}': input '{}' (channel '{}'): {}", op, spec.name,
+                                    input->name(), e.what()));
+  }
+  if (conversion.is_identity()) return input;
+  std::vector<double> values(input->values().begin(), input->values().end());
+  for (double& v : values) v = conversion.apply(v);
+  ChannelInfo info = input->info();
+  info.unit = spec.unit;
+  return Channel::create(std::move(info), input->time_base(), std::move(values));
+}
+
+}  // namespace
+
 OperatorResult Registry::call(std::string_view name, std::vector<ChannelPtr> inputs,
                               const std::map<std::string, ParamValue, std::less<>>& params) const {
   const Operator& op = at(name);
@@ -88,6 +115,9 @@ OperatorResult Registry::call(std::string_view name, std::vector<ChannelPtr> inp
       throw OperatorError(
           fmt::format("operator '{}': input '{}' is missing", name, op.info.inputs[i].name));
     }
+  }
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (inputs[i]) inputs[i] = to_expected_unit(name, op.info.inputs[i], inputs[i]);
   }
   OperatorArgs args{std::move(inputs), {}};
   std::vector<std::string> known;

@@ -141,3 +141,46 @@ TEST(Registry, MarkdownDocumentsEveryParameter) {
   EXPECT_THAT(md, HasSubstr("| `factor` | - | `2` | multiplier |"));
   EXPECT_THAT(md, HasSubstr("| `label` | - | `scaled` | name |"));
 }
+
+namespace {
+Operator identity_in_metres_per_second() {
+  mathchan::OperatorInfo info;
+  info.name = "same";
+  info.summary = "Return the input in m/s";
+  info.inputs = {{"v", "m/s", "speed", false}};
+  return {info, [](const OperatorArgs& args) { return OperatorResult{{args.inputs[0]}, {}}; }};
+}
+mathchan::ChannelPtr speed(const std::string& unit) {
+  ChannelInfo i;
+  i.name = "velocity";
+  i.unit = unit;
+  return Channel::create(i, TimeBase::uniform(2, 1.0), {36.0, 72.0});
+}
+}  // namespace
+
+TEST(Registry, ConvertsInputsToExpectedUnit) {
+  Registry r;
+  r.add(identity_in_metres_per_second());
+  const auto out = r.call("same", {speed("km/h")}).channels[0];
+  EXPECT_EQ(out->unit(), "m/s");
+  EXPECT_NEAR((*out)[0], 10.0, 1e-12);
+  EXPECT_NEAR((*out)[1], 20.0, 1e-12);
+}
+
+TEST(Registry, InputWithoutUnitIsTakenAsExpected) {
+  Registry r;
+  r.add(identity_in_metres_per_second());
+  EXPECT_DOUBLE_EQ((*r.call("same", {speed("")}).channels[0])[0], 36.0);
+}
+
+TEST(Registry, IncompatibleInputUnitIsAnError) {
+  Registry r;
+  r.add(identity_in_metres_per_second());
+  try {
+    (void)r.call("same", {speed("deg/s")});
+    FAIL() << "expected an error";
+  } catch (const OperatorError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("operator 'same': input 'v' (channel 'velocity'): cannot "
+                                    "convert 'deg/s' (angle/time) to 'm/s' (length/time)"));
+  }
+}

@@ -117,7 +117,9 @@ class MATHCHAN_API Registry {
   [[nodiscard]] std::size_t size() const noexcept { return operators_.size(); }
 
   /// Fills defaults, rejects unknown parameter names (with the nearest names) and a wrong
-  /// number of inputs, then calls the operator.
+  /// number of inputs, converts each input to the unit its InputSpec expects (an input without
+  /// a known unit is taken as already in that unit; an incompatible unit throws OperatorError),
+  /// then calls the operator.
   [[nodiscard]] OperatorResult call(
       std::string_view name, std::vector<ChannelPtr> inputs,
       const std::map<std::string, ParamValue, std::less<>>& params = {}) const;
