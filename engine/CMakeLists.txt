@@ -18,12 +18,20 @@ add_library(mathchan_engine SHARED
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 add_library(mathchan::engine ALIAS mathchan_engine)
-target_include_directories(mathchan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mathchan_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
 target_link_libraries(mathchan_engine
   PUBLIC Eigen3::Eigen
   PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS} Threads::Threads mathchan_warnings)
-set_target_properties(mathchan_engine PROPERTIES OUTPUT_NAME mathchan)
+set_target_properties(mathchan_engine PROPERTIES OUTPUT_NAME mathchan EXPORT_NAME engine)
+
+# Installed engine and headers, so that a plugin can be built out of tree with
+# find_package(mathchan) (see plugins/example/).
+install(TARGETS mathchan_engine EXPORT mathchan-targets LIBRARY DESTINATION lib)
+install(DIRECTORY include/mathchan DESTINATION include)
+install(EXPORT mathchan-targets NAMESPACE mathchan:: DESTINATION lib/cmake/mathchan)
+install(FILES mathchan-config.cmake DESTINATION lib/cmake/mathchan)
 
 add_subdirectory(cli)

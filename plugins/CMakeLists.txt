@@ -14,3 +14,4 @@ function(mathchan_plugin_group group)
 endfunction()
 
 add_subdirectory(signal)
+add_subdirectory(example)

@@ -32,7 +32,15 @@ mathchan_test(registry_test SOURCES unit/registry_test.cpp)
 mathchan_test(error_test SOURCES unit/error_test.cpp)
 mathchan_test(units_test SOURCES unit/units_test.cpp)
 mathchan_test(atomic_file_test SOURCES unit/atomic_file_test.cpp)
+add_subdirectory(plugin_fixtures)
 mathchan_test(plugin_loader_test SOURCES unit/plugin_loader_test.cpp)
-add_dependencies(plugin_loader_test mathchan_signal_module)
+add_dependencies(plugin_loader_test mathchan_signal_module mathchan_example_plugin
+                 ${MATHCHAN_TEST_PLUGIN_TARGETS})
+target_compile_definitions(plugin_loader_test PRIVATE
+  MATHCHAN_TEST_PLUGIN_DIR="${MATHCHAN_TEST_PLUGIN_DIR}")
 mathchan_test(derivative_test SOURCES plugins/derivative_test.cpp LIBS mathchan::signal)
 mathchan_test(cli_test SOURCES cli/cli_test.cpp)
+mathchan_test(plugin_cli_test SOURCES cli/plugin_cli_test.cpp)
+add_dependencies(plugin_cli_test mathchan_example_plugin ${MATHCHAN_TEST_PLUGIN_TARGETS})
+target_compile_definitions(plugin_cli_test PRIVATE
+  MATHCHAN_TEST_PLUGIN_DIR="${MATHCHAN_TEST_PLUGIN_DIR}")

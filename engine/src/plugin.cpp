@@ -41,7 +41,17 @@ void load_plugin(const std::string& path, Registry& registry) {
   try {
     reinterpret_cast<RegisterFn>(register_symbol)(scratch);
   } catch (const std::exception& e) {
-    throw PluginError(fmt::format("plugin '{}' failed to register: {}", path, e.what()));
+    throw PluginError(
+        fmt::format("plugin '{}' failed to register its operators: {}; none of "
+                    "them was loaded",
+                    path, e.what()));
+  } catch (...) {
+    // A plugin is foreign code: whatever it throws must not take mathchan down.
+    throw PluginError(
+        fmt::format("plugin '{}' failed to register its operators: it threw an "
+                    "exception that is not a std::exception; none of them was "
+                    "loaded",
+                    path));
   }
   for (const auto& name : scratch.names()) {
     if (registry.contains(name)) {
