@@ -16,7 +16,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libmuparser-dev liblua5.4-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libfast-float-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libxsimd-dev
 )
 
 missing=()

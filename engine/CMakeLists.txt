@@ -11,6 +11,9 @@ add_library(mathchan_engine SHARED
   src/channel.cpp
   src/dataset.cpp
   src/error.cpp
+  src/expression.cpp
+  src/expression_functions.cpp
+  src/block_program.cpp
   src/plugin.cpp
   src/registry.cpp
   src/time_base.cpp
@@ -23,7 +26,7 @@ target_include_directories(mathchan_engine PUBLIC
 target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
 target_link_libraries(mathchan_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA nlohmann_json::nlohmann_json xsimd
           ${CMAKE_DL_LIBS} Threads::Threads mathchan_warnings)
 set_target_properties(mathchan_engine PROPERTIES OUTPUT_NAME mathchan EXPORT_NAME engine)
 

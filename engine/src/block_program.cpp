@@ -1,0 +1,559 @@
+#include "block_program.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+namespace mathchan::detail {
+
+namespace {
+
+constexpr std::size_t kBlock = 512;
+
+const FunctionDef* find_function(mu::generic_callable_type cb, Dialect dialect) {
+  const auto raw = reinterpret_cast<void (*)()>(cb._pRawFun);
+  if (cb._pUserData != nullptr) return nullptr;
+  auto search = [raw](std::span<const FunctionDef> defs) -> const FunctionDef* {
+    for (const auto& def : defs) {
+      if (def.raw == raw) return &def;
+    }
+    return nullptr;
+  };
+  if (dialect == Dialect::kVbox) {
+    if (const FunctionDef* def = search(vbox_functions())) return def;
+  }
+  if (const FunctionDef* def = search(standard_functions())) return def;
+  return search(extra_operators());
+}
+
+// One stack entry of a block: a scalar, a view of an input, or a block in its own buffer.
+struct Slot {
+  double* buf = nullptr;
+  const double* data = nullptr;
+  bool scalar = false;
+  double value = 0.0;
+};
+
+template <typename Op>
+void binary(Slot& x, const Slot& y, std::size_t n, Op op) {
+  double* out = x.buf;
+  if (x.scalar && y.scalar) {
+    x.value = op(x.value, y.value);
+    return;
+  }
+  if (x.scalar) {
+    const double a = x.value;
+    const double* b = y.data;
+    for (std::size_t i = 0; i < n; ++i) out[i] = op(a, b[i]);
+  } else if (y.scalar) {
+    const double* a = x.data;
+    const double b = y.value;
+    for (std::size_t i = 0; i < n; ++i) out[i] = op(a[i], b);
+  } else {
+    const double* a = x.data;
+    const double* b = y.data;
+    for (std::size_t i = 0; i < n; ++i) out[i] = op(a[i], b[i]);
+  }
+  x.scalar = false;
+  x.data = out;
+}
+
+// Copies a view or a scalar into the slot's own buffer.
+void materialise(Slot& s, std::size_t n) {
+  if (s.scalar) {
+    std::fill_n(s.buf, n, s.value);
+  } else if (s.data != s.buf) {
+    std::copy_n(s.data, n, s.buf);
+  }
+  s.scalar = false;
+  s.data = s.buf;
+}
+
+using Code = BlockProgram::Code;
+
+Code binary_code(mu::ECmdCode cmd) {
+  switch (cmd) {
+    case mu::cmLE:
+      return Code::kLe;
+    case mu::cmGE:
+      return Code::kGe;
+    case mu::cmNEQ:
+      return Code::kNeq;
+    case mu::cmEQ:
+      return Code::kEq;
+    case mu::cmLT:
+      return Code::kLt;
+    case mu::cmGT:
+      return Code::kGt;
+    case mu::cmADD:
+      return Code::kAdd;
+    case mu::cmSUB:
+      return Code::kSub;
+    case mu::cmMUL:
+      return Code::kMul;
+    case mu::cmDIV:
+      return Code::kDiv;
+    case mu::cmPOW:
+      return Code::kPow;
+    case mu::cmLAND:
+      return Code::kLand;
+    default:
+      return Code::kLor;
+  }
+}
+
+}  // namespace
+
+BlockProgram BlockProgram::translate(const mu::ParserByteCode& bytecode, const double* slots,
+                                     std::size_t slot_count, Dialect dialect) {
+  BlockProgram program;
+  const mu::SToken* tok = bytecode.GetBase();
+  auto var_index = [&](const double* ptr) -> std::optional<std::size_t> {
+    if (ptr < slots || ptr >= slots + slot_count) return std::nullopt;
+    return static_cast<std::size_t>(ptr - slots);
+  };
+  std::size_t depth = 0;
+  auto unsupported = [&program](std::string what) {
+    if (program.unsupported_.empty()) program.unsupported_ = std::move(what);
+  };
+  for (std::size_t k = 0; k < bytecode.GetSize() && tok[k].Cmd != mu::cmEND; ++k) {
+    const mu::SToken& t = tok[k];
+    Instr in;
+    switch (t.Cmd) {
+      case mu::cmVAR:
+      case mu::cmVARMUL:
+      case mu::cmVARPOW2:
+      case mu::cmVARPOW3:
+      case mu::cmVARPOW4: {
+        const auto index = var_index(t.Val.ptr);
+        if (!index) {
+          unsupported("a variable bound outside the expression");
+          break;
+        }
+        in.var = *index;
+        in.a = t.Val.data;
+        in.b = t.Val.data2;
+        in.code = t.Cmd == mu::cmVAR       ? Code::kVar
+                  : t.Cmd == mu::cmVARMUL  ? Code::kVarMul
+                  : t.Cmd == mu::cmVARPOW2 ? Code::kVarPow2
+                  : t.Cmd == mu::cmVARPOW3 ? Code::kVarPow3
+                                           : Code::kVarPow4;
+        ++depth;
+        break;
+      }
+      case mu::cmVAL:
+        in.code = Code::kVal;
+        in.a = t.Val.data2;
+        ++depth;
+        break;
+      case mu::cmLE:
+      case mu::cmGE:
+      case mu::cmNEQ:
+      case mu::cmEQ:
+      case mu::cmLT:
+      case mu::cmGT:
+      case mu::cmADD:
+      case mu::cmSUB:
+      case mu::cmMUL:
+      case mu::cmDIV:
+      case mu::cmPOW:
+      case mu::cmLAND:
+      case mu::cmLOR:
+        in.code = binary_code(t.Cmd);
+        --depth;
+        break;
+      case mu::cmFUNC: {
+        in.code = Code::kFunc;
+        in.fn = find_function(t.Fun.cb, dialect);
+        in.argc = t.Fun.argc < 0 ? -t.Fun.argc : t.Fun.argc;
+        if (in.fn == nullptr) unsupported("a function without a block kernel");
+        if (in.argc == 0) {
+          unsupported("a function without arguments");
+          ++depth;
+        } else {
+          depth -= static_cast<std::size_t>(in.argc - 1);
+        }
+        if (in.argc > 64) unsupported("a function with more than 64 arguments");
+        break;
+      }
+      case mu::cmIF:
+      case mu::cmELSE:
+      case mu::cmENDIF:
+        unsupported("the ternary operator '?:' (if(c, a, b) runs block-wise)");
+        break;
+      default:
+        unsupported(fmt::format("muparser token {}", static_cast<int>(t.Cmd)));
+        break;
+    }
+    program.depth_ = std::max(program.depth_, depth);
+    program.code_.push_back(in);
+  }
+  if (program.runnable() && depth != 1) unsupported("more than one result");
+  return program;
+}
+
+void BlockProgram::run(const std::vector<const double*>& inputs, double* out, std::size_t n) const {
+  const std::size_t depth = std::max<std::size_t>(depth_, 1);
+  std::unique_ptr<double[]> storage(new double[depth * kBlock]);
+  std::vector<Slot> stack(depth);
+  for (std::size_t s = 0; s < depth; ++s) stack[s].buf = storage.get() + s * kBlock;
+  std::vector<double*> args(64);
+
+  for (std::size_t start = 0; start < n; start += kBlock) {
+    const std::size_t len = std::min(kBlock, n - start);
+    std::size_t top = 0;  // number of entries on the stack
+    for (const Instr& in : code_) {
+      switch (in.code) {
+        case Code::kVar: {
+          Slot& s = stack[top++];
+          s.scalar = false;
+          s.data = inputs[in.var] + start;
+          break;
+        }
+        case Code::kVal: {
+          Slot& s = stack[top++];
+          s.scalar = true;
+          s.value = in.a;
+          break;
+        }
+        case Code::kVarMul:
+        case Code::kVarPow2:
+        case Code::kVarPow3:
+        case Code::kVarPow4: {
+          Slot& s = stack[top++];
+          const double* x = inputs[in.var] + start;
+          double* o = s.buf;
+          if (in.code == Code::kVarMul) {
+            const double a = in.a;
+            const double b = in.b;
+            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * a + b;
+          } else if (in.code == Code::kVarPow2) {
+            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * x[i];
+          } else if (in.code == Code::kVarPow3) {
+            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * x[i] * x[i];
+          } else {
+            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * x[i] * x[i] * x[i];
+          }
+          s.scalar = false;
+          s.data = o;
+          break;
+        }
+        case Code::kFunc: {
+          const std::size_t argc = static_cast<std::size_t>(in.argc);
+          const std::size_t first = top - argc;
+          for (std::size_t k = 0; k < argc; ++k) {
+            Slot& s = stack[first + k];
+            if (k == 0 || s.scalar) materialise(s, len);
+            args[k] = const_cast<double*>(s.data);
+          }
+          in.fn->kernel(args.data(), in.argc, len);
+          top = first + 1;
+          break;
+        }
+        default: {
+          Slot& x = stack[top - 2];
+          const Slot& y = stack[top - 1];
+          --top;
+          switch (in.code) {
+            case Code::kLe:
+              binary(x, y, len, [](double a, double b) { return a <= b ? 1.0 : 0.0; });
+              break;
+            case Code::kGe:
+              binary(x, y, len, [](double a, double b) { return a >= b ? 1.0 : 0.0; });
+              break;
+            case Code::kNeq:
+              binary(x, y, len, [](double a, double b) { return a != b ? 1.0 : 0.0; });
+              break;
+            case Code::kEq:
+              binary(x, y, len, [](double a, double b) { return a == b ? 1.0 : 0.0; });
+              break;
+            case Code::kLt:
+              binary(x, y, len, [](double a, double b) { return a < b ? 1.0 : 0.0; });
+              break;
+            case Code::kGt:
+              binary(x, y, len, [](double a, double b) { return a > b ? 1.0 : 0.0; });
+              break;
+            case Code::kAdd:
+              binary(x, y, len, [](double a, double b) { return a + b; });
+              break;
+            case Code::kSub:
+              binary(x, y, len, [](double a, double b) { return a - b; });
+              break;
+            case Code::kMul:
+              binary(x, y, len, [](double a, double b) { return a * b; });
+              break;
+            case Code::kDiv:
+              binary(x, y, len, [](double a, double b) { return a / b; });
+              break;
+            case Code::kPow:
+              binary(x, y, len, [](double a, double b) { return std::pow(a, b); });
+              break;
+            case Code::kLand:
+              binary(x, y, len,
+                     [](double a, double b) { return (a != 0.0) & (b != 0.0) ? 1.0 : 0.0; });
+              break;
+            default:
+              binary(x, y, len,
+                     [](double a, double b) { return (a != 0.0) | (b != 0.0) ? 1.0 : 0.0; });
+              break;
+          }
+          break;
+        }
+      }
+    }
+    const Slot& result = stack[0];
+    if (result.scalar) {
+      std::fill_n(out + start, len, result.value);
+    } else {
+      std::copy_n(result.data, len, out + start);
+    }
+  }
+}
+
+namespace {
+
+// A dimension during the check: unknown (an input without a known unit), or known; numbers are
+// "free" and take whatever dimension they meet.
+struct DimEntry {
+  std::optional<Dimension> dim;
+  bool free = false;
+  std::optional<double> value;
+  std::string label;
+};
+
+bool same_ignoring_angle(const Dimension& a, const Dimension& b) {
+  for (std::size_t i = 0; i < a.exponents.size(); ++i) {
+    if (i != 3 && a.exponents[i] != b.exponents[i]) return false;
+  }
+  return true;
+}
+
+bool is_number(const Dimension& d) { return same_ignoring_angle(d, Dimension{}); }
+
+Dimension combine(const Dimension& a, const Dimension& b, int sign) {
+  Dimension out;
+  for (std::size_t i = 0; i < out.exponents.size(); ++i) {
+    out.exponents[i] = a.exponents[i] + sign * b.exponents[i];
+  }
+  return out;
+}
+
+Dimension angle() {
+  Dimension d;
+  d.exponents[3] = 1;
+  return d;
+}
+
+}  // namespace
+
+UnitCheck BlockProgram::check_units(const std::vector<std::string>& units,
+                                    const std::vector<std::string>& labels) const {
+  UnitCheck check;
+  if (!runnable()) return check;
+  std::vector<DimEntry> stack;
+  auto push_var = [&](std::size_t var) {
+    DimEntry e;
+    e.label = labels[var];
+    if (!units[var].empty()) {
+      if (const auto unit = parse_unit(units[var])) e.dim = unit->dimension;
+    }
+    return e;
+  };
+  // The shared dimension of entries that must agree (+, -, comparisons, min, ...).
+  auto agree = [&](const std::vector<DimEntry>& entries, std::string_view what) {
+    DimEntry out;
+    out.free = true;
+    for (const auto& e : entries) {
+      if (e.free) continue;
+      if (!e.dim) return DimEntry{};
+      if (out.free) {
+        out = e;
+        out.free = false;
+        out.value.reset();
+        continue;
+      }
+      if (!same_ignoring_angle(*out.dim, *e.dim)) {
+        check.problems.push_back(fmt::format("{} '{}' ({}) and '{}' ({})", what, out.label,
+                                             describe(*out.dim), e.label, describe(*e.dim)));
+        return DimEntry{};
+      }
+    }
+    out.value.reset();
+    return out;
+  };
+  auto need_number = [&](const DimEntry& e, std::string_view fn) {
+    if (e.dim && !e.free && !is_number(*e.dim)) {
+      check.problems.push_back(fmt::format("'{}' of '{}' ({}) needs a pure number or an angle", fn,
+                                           e.label, describe(*e.dim)));
+    }
+  };
+  for (const Instr& in : code_) {
+    switch (in.code) {
+      case Code::kVar:
+        stack.push_back(push_var(in.var));
+        break;
+      case Code::kVarMul: {
+        DimEntry e = push_var(in.var);
+        if (in.a != 1.0) {  // a product with a number, as in the multiplication rule below
+          e.free = true;
+          e.dim = Dimension{};
+        }
+        stack.push_back(e);
+        break;
+      }
+      case Code::kVarPow2:
+      case Code::kVarPow3:
+      case Code::kVarPow4: {
+        DimEntry e = push_var(in.var);
+        const int k = in.code == Code::kVarPow2 ? 2 : (in.code == Code::kVarPow3 ? 3 : 4);
+        if (e.dim) {
+          for (int& x : e.dim->exponents) x *= k;
+        }
+        stack.push_back(e);
+        break;
+      }
+      case Code::kVal: {
+        DimEntry e;
+        e.free = true;
+        e.dim = Dimension{};
+        e.value = in.a;
+        e.label = fmt::format("{}", in.a);
+        stack.push_back(e);
+        break;
+      }
+      case Code::kFunc: {
+        const std::size_t argc = static_cast<std::size_t>(in.argc);
+        std::vector<DimEntry> args(stack.end() - static_cast<std::ptrdiff_t>(argc), stack.end());
+        stack.resize(stack.size() - argc);
+        DimEntry out;
+        const std::string name(in.fn->name);
+        switch (in.fn->rule) {
+          case DimensionRule::kSame:
+            out = args[0];
+            break;
+          case DimensionRule::kAllSame:
+            out = agree(args, fmt::format("'{}' mixes", name));
+            break;
+          case DimensionRule::kDimensionless:
+          case DimensionRule::kBitwise:
+            out.free = true;
+            out.dim = Dimension{};
+            break;
+          case DimensionRule::kAngleIn:
+          case DimensionRule::kPureNumber:
+            need_number(args[0], name);
+            out.dim = Dimension{};
+            break;
+          case DimensionRule::kAngleOut:
+            if (args.size() == 2) {
+              (void)agree(args, fmt::format("'{}' mixes", name));
+            } else if (name != "deg" && name != "rad") {
+              need_number(args[0], name);
+            }
+            out.dim = angle();
+            break;
+          case DimensionRule::kSqrt:
+            out = args[0];
+            if (out.dim && !out.free) {
+              for (int& x : out.dim->exponents) {
+                if (x % 2 != 0) {
+                  check.problems.push_back(fmt::format("'sqrt' of '{}' ({}) has no unit",
+                                                       args[0].label, describe(*args[0].dim)));
+                  out = DimEntry{};
+                  break;
+                }
+                x /= 2;
+              }
+            }
+            break;
+          case DimensionRule::kIf:
+            out = agree({args[1], args[2]}, "'if' chooses between");
+            break;
+        }
+        std::string inner;
+        for (const auto& a : args) inner += (inner.empty() ? "" : ", ") + a.label;
+        out.label = fmt::format("{}({})", name, inner);
+        out.value.reset();
+        stack.push_back(out);
+        break;
+      }
+      default: {
+        DimEntry y = stack.back();
+        stack.pop_back();
+        DimEntry x = stack.back();
+        stack.pop_back();
+        DimEntry out;
+        std::string op;
+        switch (in.code) {
+          case Code::kAdd:
+            op = "+";
+            out = agree({x, y}, "adding");
+            break;
+          case Code::kSub:
+            op = "-";
+            out = agree({x, y}, "subtracting");
+            break;
+          case Code::kLe:
+          case Code::kGe:
+          case Code::kNeq:
+          case Code::kEq:
+          case Code::kLt:
+          case Code::kGt: {
+            static constexpr const char* kOps[] = {"<=", ">=", "!=", "==", "<", ">"};
+            op = kOps[static_cast<int>(in.code) - static_cast<int>(Code::kLe)];
+            (void)agree({x, y}, "comparing");
+            out.free = true;
+            out.dim = Dimension{};
+            break;
+          }
+          case Code::kMul:
+          case Code::kDiv: {
+            op = in.code == Code::kMul ? "*" : "/";
+            const int sign = in.code == Code::kMul ? 1 : -1;
+            // A number in a product may be a conversion factor (Speed*0.2777): the product
+            // then adapts like a number.
+            if (x.free || y.free) {
+              out.free = true;
+              out.dim = Dimension{};
+            } else if (x.dim && y.dim) {
+              out.dim = combine(*x.dim, *y.dim, sign);
+            }
+            break;
+          }
+          case Code::kPow:
+            op = "^";
+            if (x.free) {
+              out.free = true;
+              out.dim = Dimension{};
+            } else if (x.dim && y.value && std::trunc(*y.value) == *y.value) {
+              out.dim = *x.dim;
+              for (int& e : out.dim->exponents) e *= static_cast<int>(*y.value);
+            } else if (x.dim && !is_number(*x.dim)) {
+              check.problems.push_back(fmt::format("'{}' ({}) is raised to a non-integer power",
+                                                   x.label, describe(*x.dim)));
+            } else if (x.dim) {
+              out.dim = Dimension{};
+            }
+            break;
+          default:
+            op = in.code == Code::kLand ? "&&" : "||";
+            out.free = true;
+            out.dim = Dimension{};
+            break;
+        }
+        out.label = fmt::format("{} {} {}", x.label, op, y.label);
+        out.value.reset();
+        stack.push_back(out);
+        break;
+      }
+    }
+  }
+  if (!stack.empty() && !stack.back().free) check.dimension = stack.back().dim;
+  if (!stack.empty() && stack.back().free) check.dimension = Dimension{};
+  return check;
+}
+
+}  // namespace mathchan::detail

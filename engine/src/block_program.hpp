@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <muParserBytecode.h>
+
+#include "expression_functions.hpp"
+#include "mathchan/expression.hpp"
+
+namespace mathchan::detail {
+
+// muparser's optimised bytecode (constant-folded RPN with fused VARMUL/VARPOW tokens) translated
+// into instructions that run block-wise over arrays: each instruction works on a block of
+// samples at once, so arithmetic vectorises and functions run their vector kernels.
+class BlockProgram {
+ public:
+  enum class Code {
+    kVar,
+    kVal,
+    kVarMul,
+    kVarPow2,
+    kVarPow3,
+    kVarPow4,
+    kLe,
+    kGe,
+    kNeq,
+    kEq,
+    kLt,
+    kGt,
+    kAdd,
+    kSub,
+    kMul,
+    kDiv,
+    kPow,
+    kLand,
+    kLor,
+    kFunc,
+  };
+  struct Instr {
+    Code code = Code::kVal;
+    std::size_t var = 0;
+    double a = 0.0;
+    double b = 0.0;
+    const FunctionDef* fn = nullptr;
+    int argc = 0;
+  };
+
+  // `slots[0..slot_count)` are the addresses the variables were bound to when muparser compiled.
+  static BlockProgram translate(const mu::ParserByteCode& bytecode, const double* slots,
+                                std::size_t slot_count, Dialect dialect);
+
+  // False when a token is not understood (if-then-else, an unknown function, ...).
+  [[nodiscard]] bool runnable() const noexcept { return unsupported_.empty(); }
+  [[nodiscard]] const std::string& unsupported() const noexcept { return unsupported_; }
+
+  // out[i] = f(inputs[0][i], inputs[1][i], ...), i < n.
+  void run(const std::vector<const double*>& inputs, double* out, std::size_t n) const;
+
+  // Dimension propagation (see Expression::check_units); `labels` name the variables.
+  [[nodiscard]] UnitCheck check_units(const std::vector<std::string>& units,
+                                      const std::vector<std::string>& labels) const;
+
+ private:
+  std::vector<Instr> code_;
+  std::size_t depth_ = 0;
+  std::string unsupported_;
+};
+
+}  // namespace mathchan::detail
