@@ -26,8 +26,12 @@ target_include_directories(mathchan_engine PUBLIC
 target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
 target_link_libraries(mathchan_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA nlohmann_json::nlohmann_json xsimd
+  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS} Threads::Threads mathchan_warnings)
+# xsimd's exported target names xtl (its optional complex-number support), which Debian ships
+# separately; only the headers are needed.
+target_include_directories(mathchan_engine SYSTEM PRIVATE
+  $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(mathchan_engine PROPERTIES OUTPUT_NAME mathchan EXPORT_NAME engine)
 
 # Installed engine and headers, so that a plugin can be built out of tree with
