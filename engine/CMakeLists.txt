@@ -16,6 +16,15 @@ add_library(mathchan_engine SHARED
   src/block_program.cpp
   src/plugin.cpp
   src/registry.cpp
+  src/simulator/ground_truth.cpp
+  src/simulator/motion.cpp
+  src/simulator/normal_source.cpp
+  src/simulator/profile.cpp
+  src/simulator/rig.cpp
+  src/simulator/scenario_params.cpp
+  src/simulator/scenarios.cpp
+  src/simulator/sensor_suite.cpp
+  src/simulator/single_track.cpp
   src/time_base.cpp
   src/units.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
@@ -23,6 +32,7 @@ add_library(mathchan_engine SHARED
 add_library(mathchan::engine ALIAS mathchan_engine)
 target_include_directories(mathchan_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_include_directories(mathchan_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
 target_link_libraries(mathchan_engine
   PUBLIC Eigen3::Eigen

@@ -45,3 +45,4 @@ mathchan_test(plugin_cli_test SOURCES cli/plugin_cli_test.cpp)
 add_dependencies(plugin_cli_test mathchan_example_plugin ${MATHCHAN_TEST_PLUGIN_TARGETS})
 target_compile_definitions(plugin_cli_test PRIVATE
   MATHCHAN_TEST_PLUGIN_DIR="${MATHCHAN_TEST_PLUGIN_DIR}")
+mathchan_test(simulator_test SOURCES unit/simulator_test.cpp)
