@@ -16,15 +16,18 @@ add_library(mathchan_engine SHARED
   src/block_program.cpp
   src/plugin.cpp
   src/registry.cpp
+  src/simulator/car_scenarios.cpp
   src/simulator/ground_truth.cpp
   src/simulator/motion.cpp
   src/simulator/normal_source.cpp
   src/simulator/profile.cpp
   src/simulator/rig.cpp
   src/simulator/scenario_params.cpp
+  src/simulator/scenario_support.cpp
   src/simulator/scenarios.cpp
   src/simulator/sensor_suite.cpp
   src/simulator/single_track.cpp
+  src/simulator/trailer_scenario.cpp
   src/time_base.cpp
   src/units.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp

@@ -46,3 +46,4 @@ add_dependencies(plugin_cli_test mathchan_example_plugin ${MATHCHAN_TEST_PLUGIN_
 target_compile_definitions(plugin_cli_test PRIVATE
   MATHCHAN_TEST_PLUGIN_DIR="${MATHCHAN_TEST_PLUGIN_DIR}")
 mathchan_test(simulator_test SOURCES unit/simulator_test.cpp)
+mathchan_test(simulator_scenarios_test SOURCES unit/simulator_scenarios_test.cpp)
