@@ -71,9 +71,55 @@ ChannelPtr make_channel(const VboxChannel& spec, const TimeBasePtr& time,
   ChannelInfo info;
   info.name = std::string(spec.name);
   info.unit = std::string(spec.unit);
-  info.original_name = std::string(spec.header);
+  info.original_name = std::string(spec.column);
   info.convention = spec.convention;
+  info.attributes["long_name"] = std::string(spec.header);
+  if (!spec.role.empty()) info.attributes["role"] = std::string(spec.role);
+  if (spec.standard) info.attributes.emplace("standard", std::string(1, '1'));
   return Channel::create(std::move(info), time, std::move(values));
+}
+
+/// The converted channels the log reader adds for the standard ones (degrees, m/s, the
+/// satellite count and flags), marked as derived so a writer leaves them out.
+ChannelPtr derived_channel(const char* name, const char* unit, const char* description,
+                           const ChannelPtr& input, std::vector<double> values) {
+  ChannelInfo info;
+  info.name = name;
+  info.unit = unit;
+  info.description = description;
+  info.attributes["derived"] = "standard";
+  info.attributes["inputs"] = input->name();
+  return Channel::create(std::move(info), input->time_base(), std::move(values));
+}
+
+void add_derived_channels(Dataset& log) {
+  const ChannelPtr sats = log.at(kSats.name);
+  const ChannelPtr lat = log.at(kLatitude.name);
+  const ChannelPtr lon = log.at(kLongitude.name);
+  const ChannelPtr speed = log.at(kVelocity.name);
+  const std::size_t n = sats->size();
+  std::vector<double> count(n), brake(n), dgps(n), lat_deg(n), lon_deg(n), mps(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto bits = static_cast<unsigned>((*sats)[i]);
+    count[i] = static_cast<double>(bits & 0x1Fu);
+    brake[i] = static_cast<double>((bits >> 6U) & 1U);
+    dgps[i] = static_cast<double>((bits >> 7U) & 1U);
+    lat_deg[i] = (*lat)[i] / 60.0;
+    lon_deg[i] = -(*lon)[i] / 60.0;
+    mps[i] = (*speed)[i] / 3.6;
+  }
+  log.add(
+      derived_channel("sats_count", "count", "satellites used in the fix", sats, std::move(count)));
+  log.add(derived_channel("brake_trigger", "",
+                          "1 while the brake trigger input is active (sats +64)", sats,
+                          std::move(brake)));
+  log.add(derived_channel("dgps", "", "1 while the fix is differential (sats +128)", sats,
+                          std::move(dgps)));
+  log.add(derived_channel("latitude_deg", "deg", "latitude in degrees, North positive", lat,
+                          std::move(lat_deg)));
+  log.add(derived_channel("longitude_deg", "deg", "longitude in degrees, East positive", lon,
+                          std::move(lon_deg)));
+  log.add(derived_channel("speed_mps", "m/s", "speed over ground in m/s", speed, std::move(mps)));
 }
 
 }  // namespace
@@ -197,6 +243,7 @@ Dataset record_log(const Motion& motion, const Rig& rig, const SensorSuite& sens
     log.add(make_channel(kValidationVelocity, time, std::move(validation)));
   }
   if (rig.steering) log.add(make_channel(kSteeringAngle, time, std::move(steering)));
+  add_derived_channels(log);
   return log;
 }
 
