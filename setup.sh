@@ -17,7 +17,11 @@ packages=(
   libeigen3-dev libmuparser-dev liblua5.4-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libfast-float-dev
   libgtest-dev libgmock-dev libbenchmark-dev libxsimd-dev
+  libplplot-dev plplot-driver-cairo fonts-dejavu-core libpng-dev
+  nodejs chromium
 )
+# npm ships inside some nodejs builds; Debian packages it on its own.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -29,6 +33,11 @@ if [ "${#missing[@]}" -gt 0 ]; then
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+# The report's charting library (inlined into the binary) and the browser driver for its test.
+if [ ! -d engine/report/node_modules ]; then
+  (cd engine/report && npm ci --no-audit --no-fund >&2)
 fi
 
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >&2

@@ -14,6 +14,7 @@ add_library(mathchan_engine SHARED
   src/expression.cpp
   src/expression_functions.cpp
   src/block_program.cpp
+  src/plot.cpp
   src/plugin.cpp
   src/registry.cpp
   src/simulator/car_scenarios.cpp
@@ -39,7 +40,7 @@ target_include_directories(mathchan_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
 target_link_libraries(mathchan_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA PkgConfig::PLPLOT nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS} Threads::Threads mathchan_warnings)
 # xsimd's exported target names xtl (its optional complex-number support), which Debian ships
 # separately; only the headers are needed.

@@ -4,7 +4,8 @@ include(GoogleTest)
 # it say so and skip when it is absent).
 set(MATHCHAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder with data and reference")
 
-add_library(mathchan_test_support STATIC support/test_paths.cpp support/run_cli.cpp)
+add_library(mathchan_test_support STATIC support/test_paths.cpp support/run_cli.cpp
+                                         support/image_check.cpp)
 target_include_directories(mathchan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mathchan_test_support PRIVATE
   MATHCHAN_SHARED_DIR="${MATHCHAN_SHARED_DIR}"
@@ -13,7 +14,7 @@ target_compile_definitions(mathchan_test_support PRIVATE
   MATHCHAN_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}/plugins")
 target_link_libraries(mathchan_test_support PUBLIC mathchan::engine GTest::gtest GTest::gmock
                                                    nlohmann_json::nlohmann_json
-                                             PRIVATE fmt::fmt mathchan_warnings)
+                                             PRIVATE fmt::fmt PkgConfig::PNG mathchan_warnings)
 add_dependencies(mathchan_test_support mathchan)
 
 # mathchan_test(NAME SOURCES... [LIBS ...]): one executable per unit, discovered by ctest.
@@ -33,6 +34,7 @@ mathchan_test(error_test SOURCES unit/error_test.cpp)
 mathchan_test(units_test SOURCES unit/units_test.cpp)
 mathchan_test(expression_test SOURCES unit/expression_test.cpp)
 mathchan_test(atomic_file_test SOURCES unit/atomic_file_test.cpp)
+mathchan_test(plot_test SOURCES unit/plot_test.cpp)
 add_subdirectory(plugin_fixtures)
 mathchan_test(plugin_loader_test SOURCES unit/plugin_loader_test.cpp)
 add_dependencies(plugin_loader_test mathchan_signal_module mathchan_example_plugin

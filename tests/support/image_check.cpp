@@ -1,0 +1,77 @@
+#include "support/image_check.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include <png.h>
+
+namespace mathchan::test {
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+}  // namespace
+
+ImageFacts inspect_png(const std::string& path) {
+  ImageFacts facts;
+  const std::string bytes = read_file(path);
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()) == 0) {
+    facts.error = image.message;
+    return facts;
+  }
+  image.format = PNG_FORMAT_RGBA;
+  std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
+  if (png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr) == 0) {
+    facts.error = image.message;
+    png_image_free(&image);
+    return facts;
+  }
+  facts.valid = true;
+  facts.width = static_cast<int>(image.width);
+  facts.height = static_cast<int>(image.height);
+  std::map<unsigned, std::size_t> histogram;
+  const std::size_t count = pixels.size() / 4;
+  for (std::size_t i = 0; i < count; ++i) {
+    unsigned rgba = 0;
+    std::memcpy(&rgba, &pixels[i * 4], 4);
+    ++histogram[rgba];
+  }
+  std::size_t most = 0;
+  for (const auto& [colour, n] : histogram) most = std::max(most, n);
+  facts.ink = count == 0 ? 0.0 : static_cast<double>(count - most) / static_cast<double>(count);
+  return facts;
+}
+
+ImageFacts inspect_svg(const std::string& path) {
+  ImageFacts facts;
+  const std::string text = read_file(path);
+  std::smatch root;
+  static const std::regex kRoot(
+      R"re(<svg[^>]*\bwidth="([0-9.]+)[a-z]*"[^>]*\bheight="([0-9.]+)[a-z]*")re");
+  if (!std::regex_search(text, root, kRoot) || text.find("</svg>") == std::string::npos) {
+    facts.error = "no complete <svg> root element with width and height";
+    return facts;
+  }
+  facts.valid = true;
+  facts.width = static_cast<int>(std::stod(root[1].str()));
+  facts.height = static_cast<int>(std::stod(root[2].str()));
+  static const std::regex kElement(R"(<(path|polyline|line|circle|rect)\b)");
+  facts.ink = static_cast<double>(std::distance(
+      std::sregex_iterator(text.begin(), text.end(), kElement), std::sregex_iterator()));
+  return facts;
+}
+
+}  // namespace mathchan::test

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+namespace mathchan::test {
+
+/// What a test needs to know about a rendered image.
+struct ImageFacts {
+  bool valid = false;  ///< the file decodes as the format its name says
+  int width = 0;
+  int height = 0;
+  /// Share of pixels (PNG) that differ from the most common colour, 0..1; for SVG the number of
+  /// drawing elements (path, polyline, line, circle, rect) instead.
+  double ink = 0.0;
+  std::string error;  ///< why it is not valid
+};
+
+/// Decodes a PNG with libpng and counts the pixels that are not background.
+[[nodiscard]] ImageFacts inspect_png(const std::string& path);
+/// Checks an SVG's root element and counts its drawing elements.
+[[nodiscard]] ImageFacts inspect_svg(const std::string& path);
+
+}  // namespace mathchan::test
