@@ -9,10 +9,12 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(mathchan_engine SHARED
   src/atomic_file.cpp
   src/channel.cpp
+  src/channel_file.cpp
   src/dataset.cpp
   src/error.cpp
   src/expression.cpp
   src/expression_functions.cpp
+  src/graph.cpp
   src/block_program.cpp
   src/plot.cpp
   src/plugin.cpp

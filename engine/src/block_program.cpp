@@ -551,8 +551,8 @@ UnitCheck BlockProgram::check_units(const std::vector<std::string>& units,
       }
     }
   }
+  // A result that adapts (a number, or a product with a number) has no fixed dimension.
   if (!stack.empty() && !stack.back().free) check.dimension = stack.back().dim;
-  if (!stack.empty() && stack.back().free) check.dimension = Dimension{};
   return check;
 }
 

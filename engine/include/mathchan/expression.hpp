@@ -78,8 +78,10 @@ struct ChannelReference {
 
 /// Result of the dimension check of one expression.
 struct UnitCheck {
-  std::optional<Dimension> dimension;  ///< nullopt when an input unit is unknown
-  std::vector<std::string> problems;   ///< e.g. adding km/h to deg/s; each names the place
+  /// nullopt when an input unit is unknown or the result adapts like a number (a product with
+  /// a number may hide a conversion factor, as in the VBOX formula `C*0.2777`)
+  std::optional<Dimension> dimension;
+  std::vector<std::string> problems;  ///< e.g. adding km/h to deg/s; each names the place
 };
 
 /// A formula over channels, compiled once by muparser. Not copyable; movable. evaluate() may be
