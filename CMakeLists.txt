@@ -25,6 +25,7 @@ find_package(xsimd 8 REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser>=2.3.3)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)

@@ -17,7 +17,7 @@ packages=(
   libeigen3-dev libmuparser-dev liblua5.4-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libfast-float-dev
   libgtest-dev libgmock-dev libbenchmark-dev libxsimd-dev
-  libplplot-dev plplot-driver-cairo fonts-dejavu-core libpng-dev
+  libplplot-dev plplot-driver-cairo fonts-dejavu-core libpng-dev libssl-dev
   nodejs chromium
 )
 # npm ships inside some nodejs builds; Debian packages it on its own.

@@ -6,6 +6,32 @@ target_compile_options(mathchan_warnings INTERFACE
 
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
+# The report's charting library comes from the npm registry (engine/report/package.json;
+# setup.sh runs `npm ci`) and is inlined into the binary with the report's own script and style.
+set(report_dir ${CMAKE_CURRENT_SOURCE_DIR}/report)
+set(uplot_dir ${report_dir}/node_modules/uplot/dist)
+if(NOT EXISTS ${uplot_dir}/uPlot.iife.min.js)
+  message(FATAL_ERROR "uPlot is missing from ${report_dir}/node_modules: run `npm ci` there "
+                      "(setup.sh does it)")
+endif()
+set(report_assets
+  uplot_js=${uplot_dir}/uPlot.iife.min.js
+  uplot_css=${uplot_dir}/uPlot.min.css
+  report_js=${report_dir}/report.js
+  report_css=${report_dir}/report.css)
+set(report_asset_files)
+foreach(asset IN LISTS report_assets)
+  string(REGEX REPLACE "^[^=]*=" "" file ${asset})
+  list(APPEND report_asset_files ${file})
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+          "-DASSETS=${report_assets}" -P ${report_dir}/embed_assets.cmake
+  DEPENDS ${report_asset_files} ${report_dir}/embed_assets.cmake
+  COMMENT "Embedding the report's scripts and styles"
+  VERBATIM)
+
 add_library(mathchan_engine SHARED
   src/atomic_file.cpp
   src/channel.cpp
@@ -17,6 +43,8 @@ add_library(mathchan_engine SHARED
   src/graph.cpp
   src/block_program.cpp
   src/plot.cpp
+  src/report.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
   src/plugin.cpp
   src/registry.cpp
   src/simulator/car_scenarios.cpp
@@ -42,7 +70,7 @@ target_include_directories(mathchan_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
 target_link_libraries(mathchan_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA PkgConfig::PLPLOT nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA PkgConfig::PLPLOT OpenSSL::Crypto nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS} Threads::Threads mathchan_warnings)
 # xsimd's exported target names xtl (its optional complex-number support), which Debian ships
 # separately; only the headers are needed.

@@ -5,12 +5,17 @@ include(GoogleTest)
 set(MATHCHAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder with data and reference")
 
 add_library(mathchan_test_support STATIC support/test_paths.cpp support/run_cli.cpp
-                                         support/image_check.cpp)
+                                         support/image_check.cpp support/browser_check.cpp)
+# The report is tested in a real headless browser (Debian's chromium), driven from node.
+find_program(MATHCHAN_NODE_PROGRAM node REQUIRED)
+find_program(MATHCHAN_CHROMIUM_PROGRAM chromium REQUIRED)
 target_include_directories(mathchan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mathchan_test_support PRIVATE
   MATHCHAN_SHARED_DIR="${MATHCHAN_SHARED_DIR}"
   MATHCHAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MATHCHAN_CLI="$<TARGET_FILE:mathchan>"
+  MATHCHAN_NODE="${MATHCHAN_NODE_PROGRAM}"
+  MATHCHAN_CHROMIUM="${MATHCHAN_CHROMIUM_PROGRAM}"
   MATHCHAN_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}/plugins")
 target_link_libraries(mathchan_test_support PUBLIC mathchan::engine GTest::gtest GTest::gmock
                                                    nlohmann_json::nlohmann_json
@@ -37,6 +42,7 @@ mathchan_test(channel_file_test SOURCES unit/channel_file_test.cpp)
 mathchan_test(graph_test SOURCES unit/graph_test.cpp LIBS mathchan::signal)
 mathchan_test(atomic_file_test SOURCES unit/atomic_file_test.cpp)
 mathchan_test(plot_test SOURCES unit/plot_test.cpp)
+mathchan_test(report_test SOURCES unit/report_test.cpp)
 add_subdirectory(plugin_fixtures)
 mathchan_test(plugin_loader_test SOURCES unit/plugin_loader_test.cpp)
 add_dependencies(plugin_loader_test mathchan_signal_module mathchan_example_plugin

@@ -17,6 +17,11 @@ struct CliResult {
 [[nodiscard]] CliResult run_cli(const std::vector<std::string>& args,
                                 const std::vector<std::string>& env = {});
 
+/// Runs any program (absolute path) the same way.
+[[nodiscard]] CliResult run_program(const std::string& program,
+                                    const std::vector<std::string>& args,
+                                    const std::vector<std::string>& env = {});
+
 /// Path of the built mathchan binary.
 [[nodiscard]] std::string cli_path();
 

@@ -1,0 +1,22 @@
+# Writes OUTPUT, a C++ source defining one byte array per input file, so that the report's
+# scripts and styles are part of the binary. Called at build time:
+#   cmake -DOUTPUT=file.cpp -DASSETS="name=path;name=path" -P embed_assets.cmake
+set(body "// Generated from the report assets at build time; do not edit.\n")
+string(APPEND body "#include \"report_assets.hpp\"\n\nnamespace mathchan::report_assets {\n\nnamespace {\n\n")
+set(accessors "")
+foreach(asset IN LISTS ASSETS)
+  string(REPLACE "=" ";" parts "${asset}")
+  list(GET parts 0 name)
+  list(GET parts 1 path)
+  file(READ "${path}" hex HEX)
+  string(LENGTH "${hex}" hex_length)
+  math(EXPR size "${hex_length} / 2")
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "'\\\\x\\1'," bytes "${hex}")
+  string(REGEX REPLACE "(('\\\\x[0-9a-f][0-9a-f]',){24})" "\\1\n" bytes "${bytes}")
+  string(APPEND body "constexpr char k_${name}[] = {\n${bytes}'\\0'};\n\n")
+  string(APPEND accessors "std::string_view ${name}() noexcept { return {k_${name}, ${size}}; }\n")
+endforeach()
+string(APPEND body "}  // namespace\n\n${accessors}\n}  // namespace mathchan::report_assets\n")
+file(WRITE "${OUTPUT}.tmp" "${body}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")
