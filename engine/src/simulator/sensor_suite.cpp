@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "mathchan/units.hpp"
 #include "simulator/normal_source.hpp"
 #include "simulator/vbox_channels.hpp"
 
@@ -98,15 +99,17 @@ void add_derived_channels(Dataset& log) {
   const ChannelPtr lon = log.at(kLongitude.name);
   const ChannelPtr speed = log.at(kVelocity.name);
   const std::size_t n = sats->size();
+  const UnitConversion to_mps = unit_conversion(kVelocity.unit, "m/s");
   std::vector<double> count(n), brake(n), dgps(n), lat_deg(n), lon_deg(n), mps(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto bits = static_cast<unsigned>((*sats)[i]);
     count[i] = static_cast<double>(bits & 0x1Fu);
     brake[i] = static_cast<double>((bits >> 6U) & 1U);
     dgps[i] = static_cast<double>((bits >> 7U) & 1U);
-    lat_deg[i] = (*lat)[i] / 60.0;
-    lon_deg[i] = -(*lon)[i] / 60.0;
-    mps[i] = (*speed)[i] / 3.6;
+    // The same arithmetic as the reader, so both give the same bits.
+    lat_deg[i] = (*lat)[i] * (1.0 / 60.0);
+    lon_deg[i] = (*lon)[i] * -(1.0 / 60.0);
+    mps[i] = to_mps.apply((*speed)[i]);
   }
   log.add(
       derived_channel("sats_count", "count", "satellites used in the fix", sats, std::move(count)));
