@@ -139,8 +139,20 @@ struct Graph::Impl {
   }
 
   // The node id of a channel (input or definition), or a GraphError naming the nearest names.
-  std::string channel_node(const std::string& channel, const SourceLocation& where) const {
+  std::string channel_node(const std::string& channel, const SourceLocation& where) {
     if (inputs.contains(channel) || find_def(channel) != nullptr) return channel;
+    if (options.unresolved_as_inputs) {
+      if (!nodes.contains(channel)) {
+        Node node;
+        node.kind = Kind::kInput;
+        node.id = channel;
+        node.label = "not in a log";
+        node.signature = "unresolved";
+        node.where = where;
+        add_node(std::move(node));
+      }
+      return channel;
+    }
     throw GraphError(
         fmt::format("{}: unknown channel '{}'{}; check the spelling, or define it "
                     "in a channel file",
@@ -378,6 +390,12 @@ struct Graph::Impl {
     if (const auto it = memo.find(id); it != memo.end()) return it->second;
     const Node& node = nodes.at(id);
     if (node.kind == Kind::kInput) {
+      if (!inputs.contains(id)) {
+        throw GraphError(
+            fmt::format("{}: channel '{}' is not in a log; give a log to evaluate "
+                        "the graph",
+                        node.where.str(), id));
+      }
       auto result = std::make_pair(inputs.find(id), input_serials[id]);
       memo[id] = result;
       return result;
@@ -548,6 +566,26 @@ struct Graph::Impl {
     return Channel::create(std::move(info), time, std::move(values));
   }
 };
+
+std::pair<std::string, double> parse_constant_assignment(std::string_view text) {
+  const auto eq = text.find('=');
+  const std::string name(text.substr(0, eq));
+  const auto value =
+      eq == std::string_view::npos ? std::nullopt : parse_number(text.substr(eq + 1));
+  if (!is_identifier(name) || !value) {
+    throw UsageError(
+        fmt::format("--const '{}' is not name=value; write e.g. --const dx=1.25", text));
+  }
+  return {name, *value};
+}
+
+EvaluationPath evaluation_path_from_string(std::string_view text) {
+  if (text == "auto") return EvaluationPath::kAuto;
+  if (text == "kernels") return EvaluationPath::kBlockKernels;
+  if (text == "muparser") return EvaluationPath::kMuparser;
+  throw UsageError(
+      fmt::format("unknown evaluation path '{}'; use auto, kernels or muparser", text));
+}
 
 Graph::Graph(const Registry& registry, Dataset inputs, std::vector<ChannelFile> files,
              GraphOptions options)

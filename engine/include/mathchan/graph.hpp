@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "mathchan/channel_file.hpp"
@@ -22,7 +23,17 @@ struct GraphOptions {
   /// Unit problems (adding km/h to deg/s, a wrong declared unit) are errors, not warnings.
   bool strict = false;
   EvaluationPath path = EvaluationPath::kAuto;
+  /// Names that are neither in the dataset nor defined become input nodes without data, so a
+  /// graph can be listed without a log (`mathchan graph -c FILE`); evaluating them throws.
+  bool unresolved_as_inputs = false;
 };
+
+/// Parses a `--const` argument "name=value"; throws UsageError saying the expected form.
+[[nodiscard]] MATHCHAN_API std::pair<std::string, double> parse_constant_assignment(
+    std::string_view text);
+
+/// Parses "auto", "kernels" or "muparser"; throws UsageError listing them.
+[[nodiscard]] MATHCHAN_API EvaluationPath evaluation_path_from_string(std::string_view text);
 
 /// One node of the graph, for `mathchan graph` and tests.
 struct GraphNode {
