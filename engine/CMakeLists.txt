@@ -59,6 +59,9 @@ add_library(mathchan_engine SHARED
   src/simulator/sensor_suite.cpp
   src/simulator/single_track.cpp
   src/simulator/trailer_scenario.cpp
+  src/script.cpp
+  src/lua/channel_binding.cpp
+  src/lua/mathchan_module.cpp
   src/time_base.cpp
   src/units.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp

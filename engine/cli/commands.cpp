@@ -5,6 +5,7 @@ namespace mathchan::cli {
 std::vector<Command> all_commands() {
   return {
       operators_command(),
+      run_command(),
   };
 }
 

@@ -6,5 +6,6 @@ namespace mathchan::cli {
 
 // One factory per sub-command, each in its own <name>_command.cpp.
 Command operators_command();
+Command run_command();
 
 }  // namespace mathchan::cli

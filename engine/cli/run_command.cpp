@@ -1,0 +1,236 @@
+#include <cmath>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "commands.hpp"
+#include "mathchan/atomic_file.hpp"
+#include "mathchan/error.hpp"
+#include "mathchan/script.hpp"
+
+namespace mathchan::cli {
+
+namespace {
+
+struct RunOptions {
+  std::vector<std::string> positional;  ///< SCRIPT LOG...
+  std::vector<std::string> set;
+  std::string json;
+  bool help = false;
+  std::uint64_t max_instructions = ScriptLimits{}.max_instructions;
+  std::size_t max_memory_mib = ScriptLimits{}.max_memory_bytes >> 20;
+};
+
+std::map<std::string, std::string> parse_set(const std::vector<std::string>& items) {
+  std::map<std::string, std::string> out;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw UsageError(
+          fmt::format("--set '{}' is not of the form key=value; e.g. --set max_growth=0.7", item));
+    }
+    const std::string key = item.substr(0, eq);
+    if (out.contains(key)) throw UsageError(fmt::format("--set '{}' is given twice", key));
+    out[key] = item.substr(eq + 1);
+  }
+  return out;
+}
+
+std::string number(double v) {
+  if (std::isnan(v)) return "nan";
+  return fmt::format("{:.4f}", v);
+}
+
+std::string with_unit(double v, const std::string& unit) {
+  return unit.empty() ? number(v) : number(v) + " " + unit;
+}
+
+void print_help(std::ostream& out, const ScriptInfo& info) {
+  out << "Usage: mathchan run " << info.path << " [LOG...] [--set key=value ...] [--json OUT]\n\n";
+  out << info.header;
+  if (!info.header.empty()) out << '\n';
+  if (info.params.empty()) {
+    out << "The script declares no parameters.\n";
+    return;
+  }
+  out << "Parameters (--set key=value):\n";
+  std::size_t width = 0;
+  for (const auto& p : info.params) width = std::max(width, p.name.size());
+  for (const auto& p : info.params) {
+    std::string type(to_string(p.type));
+    if (!p.unit.empty()) type += ", " + p.unit;
+    out << "  " << p.name << std::string(width + 2 - p.name.size(), ' ') << p.description << " ("
+        << type << "; default " << (p.default_value ? *p.default_value : "none") << ")\n";
+  }
+}
+
+void print_human(std::ostream& out, const ScriptReport& report) {
+  out << "script   " << report.script << '\n';
+  for (const auto& input : report.inputs) out << "input    " << input << '\n';
+  if (!report.parameters.empty()) {
+    out << "parameters";
+    for (const auto& [name, value] : report.parameters)
+      out << ' ' << name << '=' << to_string(value);
+    out << '\n';
+  }
+  for (const auto& table : report.tables) {
+    out << '\n' << table.title << '\n';
+    std::vector<std::size_t> widths(table.columns.size());
+    for (std::size_t i = 0; i < table.columns.size(); ++i) widths[i] = table.columns[i].size();
+    for (const auto& row : table.rows) {
+      for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
+    }
+    const auto line = [&](const std::vector<std::string>& cells) {
+      out << ' ';
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        out << ' ' << cells[i] << std::string(widths[i] - cells[i].size(), ' ');
+      }
+      out << '\n';
+    };
+    line(table.columns);
+    for (const auto& row : table.rows) line(row);
+  }
+  if (!report.values.empty()) {
+    out << "\nvalues\n";
+    std::size_t width = 0;
+    for (const auto& v : report.values) width = std::max(width, v.name.size());
+    for (const auto& v : report.values) {
+      out << "  " << v.name << std::string(width + 2 - v.name.size(), ' ')
+          << with_unit(v.value, v.unit);
+      if (!v.description.empty()) out << "  " << v.description;
+      out << '\n';
+    }
+  }
+  if (!report.checks.empty()) {
+    out << "\nchecks\n";
+    for (const auto& c : report.checks) {
+      out << "  " << (c.pass ? "PASS" : "FAIL") << "  " << c.name;
+      if (!c.clause.empty()) out << " (" << c.clause << ")";
+      out << ": " << with_unit(c.value, c.unit);
+      if (!c.comparison.empty()) {
+        out << ' ' << c.comparison << ' ' << with_unit(c.limit, c.unit) << ", margin "
+            << with_unit(c.margin(), c.unit);
+      }
+      out << '\n';
+    }
+  }
+  out << "\nverdict: " << (report.passed() ? "PASS" : "FAIL") << '\n';
+}
+
+nlohmann::json to_json(const ParamValue& value) {
+  if (const auto* n = std::get_if<double>(&value)) return *n;
+  const auto& text = std::get<std::string>(value);
+  if (text == "true") return true;
+  if (text == "false") return false;
+  return text;
+}
+
+nlohmann::json number_json(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  return v;
+}
+
+nlohmann::json to_json(const ScriptReport& report) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const auto& [name, value] : report.parameters) parameters[name] = to_json(value);
+  nlohmann::json values = nlohmann::json::object();
+  for (const auto& v : report.values) {
+    values[v.name] = {{"value", number_json(v.value)}, {"unit", v.unit}};
+  }
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& c : report.checks) {
+    checks.push_back({{"name", c.name},
+                      {"clause", c.clause},
+                      {"value", number_json(c.value)},
+                      {"limit", number_json(c.limit)},
+                      {"unit", c.unit},
+                      {"pass", c.pass}});
+  }
+  nlohmann::json tables = nlohmann::json::array();
+  for (const auto& t : report.tables) {
+    tables.push_back({{"title", t.title}, {"columns", t.columns}, {"rows", t.rows}});
+  }
+  return {{"script", report.script},
+          {"inputs", report.inputs},
+          {"parameters", parameters},
+          {"values", values},
+          {"checks", checks},
+          {"tables", tables},
+          {"verdict", report.passed() ? "pass" : "fail"}};
+}
+
+}  // namespace
+
+Command run_command() {
+  return {
+      "run", "Run a Lua test script on logs and print its values, checks and verdict",
+      [](CLI::App& app, Context& context) -> Action {
+        auto o = std::make_shared<RunOptions>();
+        app.set_help_flag();
+        app.add_flag("-h,--help", o->help,
+                     "Print this help; with SCRIPT, print the script's description and "
+                     "parameters");
+        app.add_option("SCRIPT LOG", o->positional, "The script, then the logs it reads")
+            ->type_name("PATH");
+        app.add_option("--set", o->set, "Set a script parameter (repeatable)")
+            ->type_name("KEY=VALUE");
+        app.add_option("--json", o->json, "Write the results as JSON to OUT ('-' for stdout)")
+            ->type_name("OUT");
+        app.add_option("--max-instructions", o->max_instructions,
+                       "Stop the script after this many Lua instructions")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        app.add_option("--max-memory", o->max_memory_mib,
+                       "Stop the script when it uses more than this many MiB")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        app.footer(
+            "Exit codes: 0 every check passed, 1 a check failed, others an error (docs/cli.md).\n"
+            "The script may read only the LOGs and 'input' parameters, and write only 'output' "
+            "parameters, named on this command line.");
+        return [o, &app, &context]() {
+          ScriptLimits limits;
+          limits.max_instructions = o->max_instructions;
+          limits.max_memory_bytes = o->max_memory_mib << 20;
+          if (o->positional.empty()) {
+            if (o->help) {
+              context.out << app.help();
+              return 0;
+            }
+            throw UsageError("run needs a SCRIPT; e.g. 'mathchan run scripts/NAME.lua LOG.vbo'");
+          }
+          const std::string& script = o->positional.front();
+          if (o->help) {
+            print_help(context.out, describe_script(script, context.registry, limits));
+            return 0;
+          }
+          ScriptOptions options;
+          options.logs.assign(o->positional.begin() + 1, o->positional.end());
+          options.set = parse_set(o->set);
+          options.limits = limits;
+          const bool json_to_stdout = o->json == "-";
+          std::ostream& printed = json_to_stdout ? context.err : context.out;
+          options.print = [&printed](const std::string& line) { printed << line << '\n'; };
+          const ScriptReport report = run_script(script, context.registry, options);
+          if (json_to_stdout) {
+            context.out << to_json(report).dump(2) << '\n';
+          } else {
+            if (!context.quiet || o->json.empty()) print_human(context.out, report);
+            if (!o->json.empty()) {
+              std::vector<std::string> inputs = options.logs;
+              inputs.push_back(script);
+              write_file_atomically(
+                  o->json, [&](std::ostream& out) { out << to_json(report).dump(2) << '\n'; },
+                  inputs);
+            }
+          }
+          return static_cast<int>(report.passed() ? ExitCode::kOk : ExitCode::kCheckFailed);
+        };
+      }};
+}
+
+}  // namespace mathchan::cli
