@@ -52,6 +52,13 @@ add_dependencies(plugin_loader_test mathchan_signal_module mathchan_example_plug
 target_compile_definitions(plugin_loader_test PRIVATE
   MATHCHAN_TEST_PLUGIN_DIR="${MATHCHAN_TEST_PLUGIN_DIR}")
 mathchan_test(derivative_test SOURCES plugins/derivative_test.cpp LIBS mathchan::signal)
+mathchan_test(savgol_test SOURCES plugins/savgol_test.cpp LIBS mathchan::signal)
+mathchan_test(integral_test SOURCES plugins/integral_test.cpp LIBS mathchan::signal)
+mathchan_test(unwrap_test SOURCES plugins/unwrap_test.cpp LIBS mathchan::signal)
+mathchan_test(butter_test SOURCES plugins/butter_test.cpp LIBS mathchan::signal)
+mathchan_test(lfilter_test SOURCES plugins/lfilter_test.cpp LIBS mathchan::signal)
+mathchan_test(filtfilt_test SOURCES plugins/filtfilt_test.cpp LIBS mathchan::signal)
+mathchan_test(resample_test SOURCES plugins/resample_test.cpp LIBS mathchan::signal)
 mathchan_test(cli_test SOURCES cli/cli_test.cpp)
 mathchan_test(plugin_cli_test SOURCES cli/plugin_cli_test.cpp)
 add_dependencies(plugin_cli_test mathchan_example_plugin ${MATHCHAN_TEST_PLUGIN_TARGETS})
