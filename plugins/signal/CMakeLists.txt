@@ -10,4 +10,9 @@ mathchan_plugin_group(signal SOURCES
   iir_filter.cpp
   filter_operators.cpp
   resample.cpp
+  moving_average.cpp
+  sample_hold.cpp
+  validity_masks.cpp
+  steady_state.cpp
+  window_stats.cpp
 )

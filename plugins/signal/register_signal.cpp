@@ -15,6 +15,16 @@ void register_signal(Registry& registry) {
   registry.add(signal::filtfilt_operator());
   registry.add(signal::resample_operator());
   registry.add(signal::time_shift_operator());
+  registry.add(signal::moving_average_operator());
+  registry.add(signal::previous_operator());
+  registry.add(signal::hold_operator());
+  registry.add(signal::latch_operator());
+  registry.add(signal::gps_valid_operator());
+  registry.add(signal::speed_valid_operator());
+  registry.add(signal::gap_valid_operator());
+  registry.add(signal::apply_mask_operator());
+  registry.add(signal::steady_state_operator());
+  registry.add(signal::window_stats_operator());
 }
 
 }  // namespace mathchan

@@ -274,8 +274,11 @@ TEST_F(LuaApi, UnknownOperatorParameterNamesTheNearest) {
 }
 
 TEST_F(LuaApi, OperatorsListsTheRegistry) {
-  (void)run("local names = mathchan.operators()\nprint(#names > 0, names[1])\n");
-  EXPECT_EQ(out_, "true\tderivative\n");
+  (void)run(
+      "local names = mathchan.operators()\nlocal found = false\n"
+      "for _, name in ipairs(names) do found = found or name == 'derivative' end\n"
+      "print(#names > 0, found)\n");
+  EXPECT_EQ(out_, "true\ttrue\n");
 }
 
 TEST_F(LuaApi, ParamsTakeDefaultsAndSetValues) {
