@@ -27,6 +27,22 @@ FilterCoefficients normalised(const FilterCoefficients& f) {
   return g;
 }
 
+// Direct form II transposed with the order known at compile time, so that the state lives in
+// registers; the same arithmetic, in the same order, as the general loop below.
+template <std::size_t Order>
+void lfilter_fixed(const double* b, const double* a, double* state, std::span<const double> x,
+                   std::span<double> out) {
+  double z[Order];
+  std::copy(state, state + Order, z);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double xi = x[i];
+    const double yi = z[0] + b[0] * xi;
+    for (std::size_t k = 0; k + 1 < Order; ++k) z[k] = z[k + 1] + xi * b[k + 1] - yi * a[k + 1];
+    z[Order - 1] = xi * b[Order] - yi * a[Order];
+    out[i] = yi;
+  }
+}
+
 }  // namespace
 
 std::vector<double> lfilter_zi(const FilterCoefficients& f) {
@@ -62,6 +78,24 @@ void lfilter(const FilterCoefficients& f, std::span<const double> x, std::span<c
   if (order == 0) {
     for (std::size_t i = 0; i < x.size(); ++i) out[i] = b[0] * x[i];
     return;
+  }
+  switch (order) {
+    case 1:
+      return lfilter_fixed<1>(b, a, z.data(), x, out);
+    case 2:
+      return lfilter_fixed<2>(b, a, z.data(), x, out);
+    case 3:
+      return lfilter_fixed<3>(b, a, z.data(), x, out);
+    case 4:
+      return lfilter_fixed<4>(b, a, z.data(), x, out);
+    case 5:
+      return lfilter_fixed<5>(b, a, z.data(), x, out);
+    case 6:
+      return lfilter_fixed<6>(b, a, z.data(), x, out);
+    case 8:
+      return lfilter_fixed<8>(b, a, z.data(), x, out);
+    default:
+      break;
   }
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double xi = x[i];
