@@ -64,6 +64,7 @@ mathchan_test(sample_hold_test SOURCES plugins/sample_hold_test.cpp LIBS mathcha
 mathchan_test(validity_masks_test SOURCES plugins/validity_masks_test.cpp LIBS mathchan::signal)
 mathchan_test(steady_state_test SOURCES plugins/steady_state_test.cpp LIBS mathchan::signal)
 mathchan_test(window_stats_test SOURCES plugins/window_stats_test.cpp LIBS mathchan::signal)
+mathchan_test(simulated_log_test SOURCES plugins/simulated_log_test.cpp LIBS mathchan::signal)
 mathchan_test(cli_test SOURCES cli/cli_test.cpp)
 mathchan_test(plugin_cli_test SOURCES cli/plugin_cli_test.cpp)
 add_dependencies(plugin_cli_test mathchan_example_plugin ${MATHCHAN_TEST_PLUGIN_TARGETS})
