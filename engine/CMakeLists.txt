@@ -42,6 +42,8 @@ add_library(mathchan_engine SHARED
   src/expression_functions.cpp
   src/graph.cpp
   src/block_program.cpp
+  src/block_runner_baseline.cpp
+  src/block_runner_avx2.cpp
   src/plot.cpp
   src/report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
@@ -79,6 +81,8 @@ target_link_libraries(mathchan_engine
 # separately; only the headers are needed.
 target_include_directories(mathchan_engine SYSTEM PRIVATE
   $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+# The AVX2 copy of the block interpreter; block_program.cpp picks it at run time.
+set_source_files_properties(src/block_runner_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
 set_target_properties(mathchan_engine PROPERTIES OUTPUT_NAME mathchan EXPORT_NAME engine)
 
 # Installed engine and headers, so that a plugin can be built out of tree with

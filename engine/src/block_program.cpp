@@ -29,49 +29,6 @@ const FunctionDef* find_function(mu::generic_callable_type cb, Dialect dialect) 
   return search(extra_operators());
 }
 
-// One stack entry of a block: a scalar, a view of an input, or a block in its own buffer.
-struct Slot {
-  double* buf = nullptr;
-  const double* data = nullptr;
-  bool scalar = false;
-  double value = 0.0;
-};
-
-template <typename Op>
-void binary(Slot& x, const Slot& y, std::size_t n, Op op) {
-  double* out = x.buf;
-  if (x.scalar && y.scalar) {
-    x.value = op(x.value, y.value);
-    return;
-  }
-  if (x.scalar) {
-    const double a = x.value;
-    const double* b = y.data;
-    for (std::size_t i = 0; i < n; ++i) out[i] = op(a, b[i]);
-  } else if (y.scalar) {
-    const double* a = x.data;
-    const double b = y.value;
-    for (std::size_t i = 0; i < n; ++i) out[i] = op(a[i], b);
-  } else {
-    const double* a = x.data;
-    const double* b = y.data;
-    for (std::size_t i = 0; i < n; ++i) out[i] = op(a[i], b[i]);
-  }
-  x.scalar = false;
-  x.data = out;
-}
-
-// Copies a view or a scalar into the slot's own buffer.
-void materialise(Slot& s, std::size_t n) {
-  if (s.scalar) {
-    std::fill_n(s.buf, n, s.value);
-  } else if (s.data != s.buf) {
-    std::copy_n(s.data, n, s.buf);
-  }
-  s.scalar = false;
-  s.data = s.buf;
-}
-
 using Code = BlockProgram::Code;
 
 Code binary_code(mu::ECmdCode cmd) {
@@ -195,120 +152,24 @@ BlockProgram BlockProgram::translate(const mu::ParserByteCode& bytecode, const d
   return program;
 }
 
-void BlockProgram::run(const std::vector<const double*>& inputs, double* out, std::size_t n) const {
+void BlockProgram::run(const std::vector<const double*>& inputs, std::vector<double>& out,
+                       std::size_t n) const {
+  static const auto run_block = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
+                                    ? &avx2::run_block
+                                    : &baseline::run_block;
+  out.reserve(out.size() + n);
   const std::size_t depth = std::max<std::size_t>(depth_, 1);
   std::unique_ptr<double[]> storage(new double[depth * kBlock]);
-  std::vector<Slot> stack(depth);
+  std::vector<BlockSlot> stack(depth);
   for (std::size_t s = 0; s < depth; ++s) stack[s].buf = storage.get() + s * kBlock;
-  std::vector<double*> args(64);
-
   for (std::size_t start = 0; start < n; start += kBlock) {
     const std::size_t len = std::min(kBlock, n - start);
-    std::size_t top = 0;  // number of entries on the stack
-    for (const Instr& in : code_) {
-      switch (in.code) {
-        case Code::kVar: {
-          Slot& s = stack[top++];
-          s.scalar = false;
-          s.data = inputs[in.var] + start;
-          break;
-        }
-        case Code::kVal: {
-          Slot& s = stack[top++];
-          s.scalar = true;
-          s.value = in.a;
-          break;
-        }
-        case Code::kVarMul:
-        case Code::kVarPow2:
-        case Code::kVarPow3:
-        case Code::kVarPow4: {
-          Slot& s = stack[top++];
-          const double* x = inputs[in.var] + start;
-          double* o = s.buf;
-          if (in.code == Code::kVarMul) {
-            const double a = in.a;
-            const double b = in.b;
-            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * a + b;
-          } else if (in.code == Code::kVarPow2) {
-            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * x[i];
-          } else if (in.code == Code::kVarPow3) {
-            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * x[i] * x[i];
-          } else {
-            for (std::size_t i = 0; i < len; ++i) o[i] = x[i] * x[i] * x[i] * x[i];
-          }
-          s.scalar = false;
-          s.data = o;
-          break;
-        }
-        case Code::kFunc: {
-          const std::size_t argc = static_cast<std::size_t>(in.argc);
-          const std::size_t first = top - argc;
-          for (std::size_t k = 0; k < argc; ++k) {
-            Slot& s = stack[first + k];
-            if (k == 0 || s.scalar) materialise(s, len);
-            args[k] = const_cast<double*>(s.data);
-          }
-          in.fn->kernel(args.data(), in.argc, len);
-          top = first + 1;
-          break;
-        }
-        default: {
-          Slot& x = stack[top - 2];
-          const Slot& y = stack[top - 1];
-          --top;
-          switch (in.code) {
-            case Code::kLe:
-              binary(x, y, len, [](double a, double b) { return a <= b ? 1.0 : 0.0; });
-              break;
-            case Code::kGe:
-              binary(x, y, len, [](double a, double b) { return a >= b ? 1.0 : 0.0; });
-              break;
-            case Code::kNeq:
-              binary(x, y, len, [](double a, double b) { return a != b ? 1.0 : 0.0; });
-              break;
-            case Code::kEq:
-              binary(x, y, len, [](double a, double b) { return a == b ? 1.0 : 0.0; });
-              break;
-            case Code::kLt:
-              binary(x, y, len, [](double a, double b) { return a < b ? 1.0 : 0.0; });
-              break;
-            case Code::kGt:
-              binary(x, y, len, [](double a, double b) { return a > b ? 1.0 : 0.0; });
-              break;
-            case Code::kAdd:
-              binary(x, y, len, [](double a, double b) { return a + b; });
-              break;
-            case Code::kSub:
-              binary(x, y, len, [](double a, double b) { return a - b; });
-              break;
-            case Code::kMul:
-              binary(x, y, len, [](double a, double b) { return a * b; });
-              break;
-            case Code::kDiv:
-              binary(x, y, len, [](double a, double b) { return a / b; });
-              break;
-            case Code::kPow:
-              binary(x, y, len, [](double a, double b) { return std::pow(a, b); });
-              break;
-            case Code::kLand:
-              binary(x, y, len,
-                     [](double a, double b) { return (a != 0.0) & (b != 0.0) ? 1.0 : 0.0; });
-              break;
-            default:
-              binary(x, y, len,
-                     [](double a, double b) { return (a != 0.0) | (b != 0.0) ? 1.0 : 0.0; });
-              break;
-          }
-          break;
-        }
-      }
-    }
-    const Slot& result = stack[0];
+    run_block(code_.data(), code_.size(), stack.data(), inputs.data(), start, len);
+    const BlockSlot& result = stack[0];
     if (result.scalar) {
-      std::fill_n(out + start, len, result.value);
+      out.insert(out.end(), len, result.value);
     } else {
-      std::copy_n(result.data, len, out + start);
+      out.insert(out.end(), result.data, result.data + len);
     }
   }
 }

@@ -55,8 +55,8 @@ class BlockProgram {
   [[nodiscard]] bool runnable() const noexcept { return unsupported_.empty(); }
   [[nodiscard]] const std::string& unsupported() const noexcept { return unsupported_; }
 
-  // out[i] = f(inputs[0][i], inputs[1][i], ...), i < n.
-  void run(const std::vector<const double*>& inputs, double* out, std::size_t n) const;
+  // Appends f(inputs[0][i], inputs[1][i], ...), i < n, to `out` (no zero-filled buffer first).
+  void run(const std::vector<const double*>& inputs, std::vector<double>& out, std::size_t n) const;
 
   // Dimension propagation (see Expression::check_units); `labels` name the variables.
   [[nodiscard]] UnitCheck check_units(const std::vector<std::string>& units,
@@ -67,5 +67,24 @@ class BlockProgram {
   std::size_t depth_ = 0;
   std::string unsupported_;
 };
+
+// One stack entry of a block: a scalar, a view of an input, or a block in its own buffer.
+struct BlockSlot {
+  double* buf = nullptr;
+  const double* data = nullptr;
+  bool scalar = false;
+  double value = 0.0;
+};
+
+// Runs `code` over samples [start, start + len) (len <= the block size); the result is in
+// stack[0]. One implementation per instruction set (block_runner.inc).
+namespace baseline {
+void run_block(const BlockProgram::Instr* code, std::size_t count, BlockSlot* stack,
+               const double* const* inputs, std::size_t start, std::size_t len);
+}
+namespace avx2 {
+void run_block(const BlockProgram::Instr* code, std::size_t count, BlockSlot* stack,
+               const double* const* inputs, std::size_t start, std::size_t len);
+}
 
 }  // namespace mathchan::detail

@@ -476,7 +476,7 @@ std::vector<double> Expression::evaluate(std::span<const std::span<const double>
                                         m.variables[k], variables[k].size(), size));
     }
   }
-  std::vector<double> out(size);
+  std::vector<double> out;
   if (size == 0) return out;
   if (path == EvaluationPath::kAuto) {
     path = m.program.runnable() ? EvaluationPath::kBlockKernels : EvaluationPath::kMuparser;
@@ -489,13 +489,14 @@ std::vector<double> Expression::evaluate(std::span<const std::span<const double>
     }
     std::vector<const double*> inputs;
     for (const auto& v : variables) inputs.push_back(v.data());
-    m.program.run(inputs, out.data(), size);
+    m.program.run(inputs, out, size);
     return out;
   }
   if (size > static_cast<std::size_t>(INT_MAX)) {
     throw ExpressionError(
         fmt::format("'{}': {} samples are more than muparser can take", m.text, size));
   }
+  out.resize(size);
   std::lock_guard lock(m.mutex);
   try {
     for (std::size_t k = 0; k < variables.size(); ++k) {

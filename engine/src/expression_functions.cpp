@@ -5,8 +5,6 @@
 #include <limits>
 #include <numbers>
 
-#include <xsimd/xsimd.hpp>
-
 namespace mathchan::detail {
 
 namespace {
@@ -152,137 +150,11 @@ void loopn(double* const* s, int argc, std::size_t n) {
   }
 }
 
-// Vectorised kernels: xsimd batches, scalar tail through the same batch code.
-using Batch = xsimd::batch<double>;
-constexpr std::size_t kLanes = Batch::size;
-
-template <typename Op>
-void vec1(double* a, std::size_t n, Op op) {
-  std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) op(Batch::load_unaligned(a + i)).store_unaligned(a + i);
-  if (i < n) {
-    alignas(64) double tail[kLanes] = {};
-    for (std::size_t k = 0; i + k < n; ++k) tail[k] = a[i + k];
-    const Batch r = op(Batch::load_aligned(tail));
-    r.store_aligned(tail);
-    for (std::size_t k = 0; i + k < n; ++k) a[i + k] = tail[k];
-  }
-}
-
-void k_sqrt(double* const* s, int, std::size_t n) {
-  vec1(s[0], n, [](Batch x) { return xsimd::sqrt(x); });
-}
-void k_abs(double* const* s, int, std::size_t n) {
-  vec1(s[0], n, [](Batch x) { return xsimd::abs(x); });
-}
-// sin and cos for a batch: Cody-Waite reduction by pi/2 in three parts (fdlibm's constants,
-// exact products for |x| < 2^20 * pi/2) and fdlibm's kernel polynomials with the reduction's
-// tail; within 1 ulp of libm. Larger arguments go through libm sample by sample.
-constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-constexpr double kPio2_1 = 1.57079632673412561417e+00;
-constexpr double kPio2_2 = 6.07710050630396597660e-11;
-constexpr double kPio2_2t = 2.02226624879595063154e-21;
-constexpr double kPio2_3 = 2.02226624871116645580e-21;
-constexpr double kPio2_3t = 8.47842766036889956997e-32;
-constexpr double kReductionLimit = 1.6e6;
-
-struct Reduced {
-  Batch y0, y1, quadrant;
-};
-
-Reduced reduce(Batch x) {
-  const Batch magic(6755399441055744.0);  // 1.5 * 2^52: adding it rounds to an integer
-  const Batch k = (x * Batch(kTwoOverPi) + magic) - magic;
-  Batch r = x - k * Batch(kPio2_1);
-  Batch t = r;
-  Batch w = k * Batch(kPio2_2);
-  r = t - w;
-  w = k * Batch(kPio2_2t) - ((t - r) - w);
-  t = r;
-  w = k * Batch(kPio2_3);
-  r = t - w;
-  w = k * Batch(kPio2_3t) - ((t - r) - w);
-  const Batch y0 = r - w;
-  const Batch y1 = (r - y0) - w;
-  const Batch q = k - Batch(4.0) * xsimd::floor(k * Batch(0.25));
-  return {y0, y1, q};
-}
-
-Batch kernel_sin(Batch x, Batch y) {
-  const Batch z = x * x;
-  const Batch v = z * x;
-  const Batch r =
-      Batch(8.33333333332248946124e-03) +
-      z * (Batch(-1.98412698298579493134e-04) +
-           z * (Batch(2.75573137070700676789e-06) +
-                z * (Batch(-2.50507602534068634195e-08) + z * Batch(1.58969099521155010221e-10))));
-  return x - ((z * (Batch(0.5) * y - v * r) - y) - v * Batch(-1.66666666666666324348e-01));
-}
-
-Batch kernel_cos(Batch x, Batch y) {
-  const Batch z = x * x;
-  const Batch r = z * (Batch(4.16666666666666019037e-02) +
-                       z * (Batch(-1.38888888888741095749e-03) +
-                            z * (Batch(2.48015872894767294178e-05) +
-                                 z * (Batch(-2.75573143513906633035e-07) +
-                                      z * (Batch(2.08757232129817482790e-09) +
-                                           z * Batch(-1.13596475577881948265e-11))))));
-  const Batch hz = Batch(0.5) * z;
-  const Batch w = Batch(1.0) - hz;
-  return w + (((Batch(1.0) - w) - hz) + (z * r - x * y));
-}
-
-// phase 0 gives sin, phase 1 gives cos (cos x = sin(x + pi/2): one quadrant further).
-template <int kPhase>
-Batch sin_cos(Batch x) {
-  const Reduced red = reduce(x);
-  const Batch q = red.quadrant + Batch(static_cast<double>(kPhase));
-  const Batch q4 = q - Batch(4.0) * xsimd::floor(q * Batch(0.25));
-  const Batch s = kernel_sin(red.y0, red.y1);
-  const Batch c = kernel_cos(red.y0, red.y1);
-  const auto odd = (q4 == Batch(1.0)) || (q4 == Batch(3.0));
-  const auto negative = q4 >= Batch(2.0);
-  const Batch v = xsimd::select(odd, c, s);
-  return xsimd::select(negative, -v, v);
-}
-
-template <int kPhase, bool kDegrees>
-void k_sin_cos(double* const* slots, int, std::size_t n) {
-  double* a = slots[0];
-  vec1(a, n, [](Batch x) {
-    if constexpr (kDegrees) x = x * Batch(kDeg);
-    return sin_cos<kPhase>(x);
-  });
-}
-
-template <int kPhase, bool kDegrees>
-void k_trig(double* const* slots, int argc, std::size_t n) {
-  double* a = slots[0];
-  bool large = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = kDegrees ? a[i] * kDeg : a[i];
-    large |= std::fabs(x) > kReductionLimit;
-  }
-  if (!large) {
-    k_sin_cos<kPhase, kDegrees>(slots, argc, n);
-    return;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = kDegrees ? a[i] * kDeg : a[i];
-    a[i] = kPhase == 0 ? std::sin(x) : std::cos(x);
-  }
-}
-
-constexpr BlockKernel k_sin = &k_trig<0, false>;
-constexpr BlockKernel k_cos = &k_trig<1, false>;
-constexpr BlockKernel kv_sin = &k_trig<0, true>;
-constexpr BlockKernel kv_cos = &k_trig<1, true>;
-
 using R = DimensionRule;
 
 const FunctionDef kStandard[] = {
-    {"sin", 1, erase(&f_sin), R::kAngleIn, k_sin, false},
-    {"cos", 1, erase(&f_cos), R::kAngleIn, k_cos, false},
+    {"sin", 1, erase(&f_sin), R::kAngleIn, &loop1<f_sin>, false, VectorKernel::kSin},
+    {"cos", 1, erase(&f_cos), R::kAngleIn, &loop1<f_cos>, false, VectorKernel::kCos},
     {"tan", 1, erase(&f_tan), R::kAngleIn, &loop1<f_tan>, true},
     {"asin", 1, erase(&f_asin), R::kAngleOut, &loop1<f_asin>, true},
     {"acos", 1, erase(&f_acos), R::kAngleOut, &loop1<f_acos>, true},
@@ -298,8 +170,8 @@ const FunctionDef kStandard[] = {
     {"ln", 1, erase(&f_log), R::kPureNumber, &loop1<f_log>, true},
     {"log2", 1, erase(&f_log2), R::kPureNumber, &loop1<f_log2>, true},
     {"log10", 1, erase(&f_log10), R::kPureNumber, &loop1<f_log10>, true},
-    {"sqrt", 1, erase(&f_sqrt), R::kSqrt, &k_sqrt, true},
-    {"abs", 1, erase(&f_abs), R::kSame, &k_abs, true},
+    {"sqrt", 1, erase(&f_sqrt), R::kSqrt, &loop1<f_sqrt>, true, VectorKernel::kSqrt},
+    {"abs", 1, erase(&f_abs), R::kSame, &loop1<f_abs>, true, VectorKernel::kAbs},
     {"sign", 1, erase(&f_sign), R::kDimensionless, &loop1<f_sign>, true},
     {"floor", 1, erase(&f_floor), R::kSame, &loop1<f_floor>, true},
     {"ceil", 1, erase(&f_ceil), R::kSame, &loop1<f_ceil>, true},
@@ -327,8 +199,8 @@ const FunctionDef kStandard[] = {
 };
 
 const FunctionDef kVbox[] = {
-    {"sin", 1, erase(&v_sin), R::kAngleIn, kv_sin, false},
-    {"cos", 1, erase(&v_cos), R::kAngleIn, kv_cos, false},
+    {"sin", 1, erase(&v_sin), R::kAngleIn, &loop1<v_sin>, false, VectorKernel::kSinDeg},
+    {"cos", 1, erase(&v_cos), R::kAngleIn, &loop1<v_cos>, false, VectorKernel::kCosDeg},
     {"tan", 1, erase(&v_tan), R::kAngleIn, &loop1<v_tan>, true},
     {"asin", 1, erase(&v_asin), R::kAngleOut, &loop1<v_asin>, true},
     {"arcsin", 1, erase(&v_asin), R::kAngleOut, &loop1<v_asin>, true},

@@ -23,6 +23,9 @@ enum class DimensionRule {
 // slots[0].
 using BlockKernel = void (*)(double* const* slots, int argc, std::size_t n);
 
+// A vectorised block kernel of the block runner (block_runner.inc), or none: then `kernel`.
+enum class VectorKernel { kNone, kSin, kCos, kSinDeg, kCosDeg, kSqrt, kAbs };
+
 // A function callable from expressions. `raw` is the scalar function pointer muparser stores in
 // its bytecode; argc < 0 means variadic with at least -argc arguments.
 struct FunctionDef {
@@ -31,7 +34,8 @@ struct FunctionDef {
   void (*raw)();
   DimensionRule rule;
   BlockKernel kernel;
-  bool exact;  // the kernel gives the scalar function's result bit for bit
+  bool exact;  // the block kernels give the scalar function's result bit for bit
+  VectorKernel vector = VectorKernel::kNone;
 };
 
 // Every function of the standard dialect (muparser's built-ins are replaced by these).

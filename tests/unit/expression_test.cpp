@@ -366,3 +366,30 @@ TEST(ExpressionUnits, UnknownUnitMeansUnknownDimension) {
   EXPECT_TRUE(check.problems.empty());
   EXPECT_FALSE(check.dimension.has_value());
 }
+
+TEST(Expression, VectorisedSineAndCosineStayWithinTwoUlpOfLibm) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> wide(-2.0e6, 2.0e6);
+  std::uniform_int_distribution<int> quadrant(-4000, 4000);
+  std::uniform_real_distribution<double> tiny(-1e-6, 1e-6);
+  std::vector<double> x;
+  for (int i = 0; i < 20000; ++i) {
+    x.push_back(wide(rng));
+    x.push_back(quadrant(rng) * std::numbers::pi / 2 + tiny(rng));  // near the zeros
+    x.push_back(quadrant(rng) * 90.0);                              // exact degrees
+  }
+  const std::vector<std::span<const double>> arrays{x};
+  for (const char* text : {"sin(x)", "cos(x)"}) {
+    for (const Dialect dialect : {Dialect::kStandard, Dialect::kVbox}) {
+      ExpressionOptions options;
+      options.dialect = dialect;
+      const Expression e(text, options);
+      const auto fast = e.evaluate(arrays, x.size(), EvaluationPath::kBlockKernels);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const double arg = dialect == Dialect::kVbox ? x[i] * kDeg : x[i];
+        const double want = text[0] == 's' ? std::sin(arg) : std::cos(arg);
+        ASSERT_LE(ulp_distance(fast[i], want), 2) << text << " x=" << x[i];
+      }
+    }
+  }
+}
