@@ -61,6 +61,7 @@ add_library(mathchan_engine SHARED
   src/simulator/sensor_suite.cpp
   src/simulator/single_track.cpp
   src/simulator/trailer_scenario.cpp
+  src/measure.cpp
   src/script.cpp
   src/lua/channel_binding.cpp
   src/lua/mathchan_module.cpp

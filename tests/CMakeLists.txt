@@ -72,6 +72,7 @@ target_compile_definitions(plugin_cli_test PRIVATE
   MATHCHAN_TEST_PLUGIN_DIR="${MATHCHAN_TEST_PLUGIN_DIR}")
 mathchan_test(simulator_test SOURCES unit/simulator_test.cpp)
 mathchan_test(simulator_scenarios_test SOURCES unit/simulator_scenarios_test.cpp)
+mathchan_test(measure_test SOURCES unit/measure_test.cpp)
 mathchan_test(script_sandbox_test SOURCES lua/script_sandbox_test.cpp)
 mathchan_test(lua_api_test SOURCES lua/lua_api_test.cpp LIBS mathchan::signal)
 mathchan_test(run_command_test SOURCES cli/run_command_test.cpp)

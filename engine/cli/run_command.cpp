@@ -1,6 +1,9 @@
 #include <cmath>
+#include <filesystem>
+#include <limits>
 #include <memory>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -10,6 +13,8 @@
 #include "commands.hpp"
 #include "mathchan/atomic_file.hpp"
 #include "mathchan/error.hpp"
+#include "mathchan/measure.hpp"
+#include "mathchan/report.hpp"
 #include "mathchan/script.hpp"
 
 namespace mathchan::cli {
@@ -20,6 +25,7 @@ struct RunOptions {
   std::vector<std::string> positional;  ///< SCRIPT LOG...
   std::vector<std::string> set;
   std::string json;
+  std::string report;
   bool help = false;
   std::uint64_t max_instructions = ScriptLimits{}.max_instructions;
   std::size_t max_memory_mib = ScriptLimits{}.max_memory_bytes >> 20;
@@ -50,7 +56,8 @@ std::string with_unit(double v, const std::string& unit) {
 }
 
 void print_help(std::ostream& out, const ScriptInfo& info) {
-  out << "Usage: mathchan run " << info.path << " [LOG...] [--set key=value ...] [--json OUT]\n\n";
+  out << "Usage: mathchan run " << info.path
+      << " [LOG...] [--set key=value ...] [--json OUT] [--report OUT.html]\n\n";
   out << info.header;
   if (!info.header.empty()) out << '\n';
   if (info.params.empty()) {
@@ -163,6 +170,80 @@ nlohmann::json to_json(const ScriptReport& report) {
           {"verdict", report.passed() ? "pass" : "fail"}};
 }
 
+std::string file_name(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
+// The HTML report: each log the script opened with its plotted channels, the Measure table over
+// the script's window, and the checks and verdict on the first log.
+void write_html_report(const ScriptReport& report, const std::string& path) {
+  ReportContent content;
+  content.title = "mathchan run " + file_name(report.script);
+  static const Dataset kNoLog;
+  std::vector<const Dataset*> logs;
+  for (const auto& log : report.logs) logs.push_back(log.get());
+  if (logs.empty()) logs.push_back(&kNoLog);
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    const Dataset& dataset = *logs[i];
+    ReportLog section;
+    section.name = dataset.metadata().source_path.empty()
+                       ? file_name(report.script)
+                       : file_name(dataset.metadata().source_path);
+    section.dataset = &dataset;
+    std::set<std::string> seen;
+    std::optional<std::pair<double, double>> plot_window;
+    for (const auto& plot : report.plots) {
+      for (const auto& channel : plot.y) {
+        const ChannelPtr in_log = dataset.find(channel->name());
+        if (in_log && in_log->aligned_with(*channel) && seen.insert(channel->name()).second) {
+          section.plot_channels.push_back(channel->name());
+        }
+      }
+      if (!plot_window && plot.from && plot.to) plot_window = std::make_pair(*plot.from, *plot.to);
+    }
+    const auto window = report.measure_window ? report.measure_window : plot_window;
+    const double inf = std::numeric_limits<double>::infinity();
+    double from = window ? window->first : -inf;
+    double to = window ? window->second : inf;
+    if (!dataset.empty()) {
+      const TimeBase& time = *dataset.channels().front()->time_base();
+      if (!time.empty()) {
+        from = std::max(from, time.front());
+        to = std::min(to, time.back());
+      }
+    }
+    section.window_from = std::isfinite(from) ? from : 0.0;
+    section.window_to = std::isfinite(to) ? to : 0.0;
+    std::vector<std::string> measured = section.plot_channels;
+    if (measured.empty()) measured = dataset.names();
+    for (const auto& name : measured) {
+      section.measure.push_back(measure_channel(*dataset.at(name), from, to));
+    }
+    if (i == 0) {
+      for (const auto& c : report.checks) {
+        ReportCheck check;
+        check.name = c.name;
+        check.passed = c.pass;
+        check.value = with_unit(c.value, c.unit);
+        if (!c.comparison.empty()) check.limit = c.comparison + " " + with_unit(c.limit, c.unit);
+        check.detail = c.clause;
+        if (!c.comparison.empty()) {
+          check.detail += (check.detail.empty() ? "" : "; ") + std::string("margin ") +
+                          with_unit(c.margin(), c.unit);
+        }
+        section.checks.push_back(std::move(check));
+      }
+      section.verdict = report.passed() ? "PASS" : "FAIL";
+    }
+    content.logs.push_back(std::move(section));
+  }
+  for (const auto& input : report.inputs) {
+    content.provenance.push_back({"log", input, sha256_of_file(input)});
+  }
+  content.provenance.push_back({"script", report.script, sha256_of_file(report.script)});
+  write_report(content, path);
+}
+
 }  // namespace
 
 Command run_command() {
@@ -180,6 +261,9 @@ Command run_command() {
             ->type_name("KEY=VALUE");
         app.add_option("--json", o->json, "Write the results as JSON to OUT ('-' for stdout)")
             ->type_name("OUT");
+        app.add_option("--report", o->report,
+                       "Write a self-contained HTML report of the logs, plots and checks")
+            ->type_name("OUT.html");
         app.add_option("--max-instructions", o->max_instructions,
                        "Stop the script after this many Lua instructions")
             ->capture_default_str()
@@ -228,6 +312,7 @@ Command run_command() {
                   inputs);
             }
           }
+          if (!o->report.empty()) write_html_report(report, o->report);
           return static_cast<int>(report.passed() ? ExitCode::kOk : ExitCode::kCheckFailed);
         };
       }};

@@ -96,6 +96,19 @@ TEST_F(RunCommand, JsonToAFileIsWrittenBesideTheHumanOutput) {
   EXPECT_EQ(nlohmann::json::parse(in).at("verdict"), "pass");
 }
 
+TEST_F(RunCommand, ReportIsAnHtmlPageWithTheChecksAndVerdict) {
+  const std::string out = dir_ + "/report.html";
+  const auto r = run_cli({"run", script_, "--set", "growth=0.85", "--report", out});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::ifstream in(out);
+  ASSERT_TRUE(in);
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_THAT(html.str(), HasSubstr("<html"));
+  EXPECT_THAT(html.str(), HasSubstr("\"verdict\":\"FAIL\""));
+  EXPECT_THAT(html.str(), HasSubstr("\"name\":\"delta_R\""));
+}
+
 TEST_F(RunCommand, JsonOverTheScriptIsRefused) {
   const auto r = run_cli({"run", script_, "--json", script_});
   EXPECT_EQ(r.exit_code, 9);

@@ -417,3 +417,41 @@ TEST_F(LuaApi, ChannelFromTablesChecksItsTime) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(LuaApi, DefineEvaluatesAnExpressionChannel) {
+  (void)run(
+      "local log = mathchan.open(1)\n"
+      "local v2 = log:define('v2', 'velocity[m/s] * 2', {unit = 'm/s'})\n"
+      "local a = log:define('a', 'SQRT(x) * 2', {dialect = 'vbox'})\n"
+      "print(v2.name, v2.unit, v2[1], log:has('v2'), a[11])\n");
+  EXPECT_EQ(out_, "v2\tm/s\t20.0\ttrue\t2.0\n");
+}
+
+TEST_F(LuaApi, DefineWithABadExpressionIsAnExpressionError) {
+  EXPECT_THAT(
+      failure("local log = mathchan.open(1)\nlog:define('y', 'x * * 2')\n", ExitCode::kExpression),
+      StartsWith("scripts/x.lua:2: "));
+}
+
+TEST_F(LuaApi, LoadChannelsEvaluatesANamedChannelFile) {
+  const std::string file = dir_ + "/double.ch";
+  std::ofstream(file) << "const k = 2\nchannel x2[m] = x * k\n";
+  options_.set = {{"channels", file}};
+  (void)run(
+      "local p = mathchan.params{{name = 'channels', type = 'input'}}\n"
+      "local log = mathchan.open(1)\n"
+      "local defs = log:load_channels(p.channels, {k = 3})\n"
+      "print(defs.x2.unit, defs.x2[11], log:channel('x2')[11])\n");
+  EXPECT_EQ(out_, "m\t3.0\t3.0\n");
+}
+
+TEST_F(LuaApi, LoadChannelsOfAFileNotNamedIsRefused) {
+  const std::string file = dir_ + "/double.ch";
+  std::ofstream(file) << "channel x2[m] = x * 2\n";
+  EXPECT_THAT(failure("mathchan.open(1):load_channels('" + file + "')\n", ExitCode::kScript),
+              HasSubstr("the script may not read '" + file + "'"));
+}
+
+}  // namespace

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,6 +94,10 @@ struct ScriptReport {
   std::vector<ScriptCheck> checks;
   std::vector<ScriptTable> tables;
   std::vector<ScriptPlot> plots;
+  /// The logs the script opened, with the channels it added (for the report).
+  std::vector<std::shared_ptr<const Dataset>> logs;
+  /// The window of the script's last `mathchan.measure`, if any (the report's initial window).
+  std::optional<std::pair<double, double>> measure_window;
   /// "pass" when every check passed (also when there are none), "fail" otherwise.
   [[nodiscard]] MATHCHAN_API bool passed() const noexcept;
 };

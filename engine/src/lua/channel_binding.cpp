@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "lua/script_host.hpp"
+#include "mathchan/measure.hpp"
 #include "mathchan/units.hpp"
 
 namespace mathchan::lua {
@@ -374,82 +375,41 @@ int channel_between(lua_State* L) {
   return 1;
 }
 
-struct Stats {
-  double start = kNaN;
-  double end = kNaN;
-  double min = kNaN;
-  double max = kNaN;
-  double average = kNaN;
-  double std = kNaN;
-  std::size_t count = 0;
-  double duration = 0.0;
-};
-
-// Statistics of the finite samples (NaN are skipped and not counted).
-Stats statistics(const Channel& c) {
-  Stats s;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const double v = c[i];
-    if (std::isnan(v)) continue;
-    if (s.count == 0) {
-      s.start = v;
-      s.min = v;
-      s.max = v;
-    }
-    s.end = v;
-    s.min = std::min(s.min, v);
-    s.max = std::max(s.max, v);
-    sum += v;
-    ++s.count;
-  }
-  if (s.count > 0) {
-    s.average = sum / static_cast<double>(s.count);
-    double squares = 0.0;
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      if (!std::isnan(c[i])) squares += (c[i] - s.average) * (c[i] - s.average);
-    }
-    s.std = s.count > 1 ? std::sqrt(squares / static_cast<double>(s.count - 1)) : 0.0;
-  }
-  s.duration = c.time_base()->duration();
-  return s;
-}
-
-// The channel at 1, sliced to the window at 2 when one is given.
-ChannelPtr channel_in_window(lua_State* L) {
-  const ChannelPtr& c = check_channel(L, 1);
-  if (lua_isnoneornil(L, 2)) return c;
-  const TimeWindow w = check_window(L, 2);
-  return slice(host(L), c, w.from, w.to);
-}
-
 void set_number(lua_State* L, const char* key, double value) {
   lua_pushnumber(L, value);
   lua_setfield(L, -2, key);
 }
 
+// The channel at 1 over the window at 2 (all of it when none is given).
+MeasureRow measure_in_window(lua_State* L) {
+  const ChannelPtr& c = check_channel(L, 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  const TimeWindow w = lua_isnoneornil(L, 2) ? TimeWindow{-inf, inf} : check_window(L, 2);
+  return measure_channel(*c, w.from, w.to);
+}
+
 // ch:stats([window]): the VBOX Measure row {start, finish, difference, min, max, average, std,
 // count, duration} over the finite samples.
 int channel_stats(lua_State* L) {
-  const Stats s = statistics(*channel_in_window(L));
+  const MeasureRow s = measure_in_window(L);
   lua_createtable(L, 0, 9);
   set_number(L, "start", s.start);
   set_number(L, "finish", s.end);
-  set_number(L, "difference", s.end - s.start);
-  set_number(L, "min", s.min);
-  set_number(L, "max", s.max);
+  set_number(L, "difference", s.difference);
+  set_number(L, "min", s.minimum);
+  set_number(L, "max", s.maximum);
   set_number(L, "average", s.average);
-  set_number(L, "std", s.std);
+  set_number(L, "std", s.sigma);
   lua_pushinteger(L, static_cast<lua_Integer>(s.count));
   lua_setfield(L, -2, "count");
   set_number(L, "duration", s.duration);
   return 1;
 }
 
-template <double Stats::*Field>
+template <double MeasureRow::*Field>
 int channel_stat(lua_State* L) {
-  const ChannelPtr c = channel_in_window(L);
-  const Stats s = statistics(*c);
+  const MeasureRow s = measure_in_window(L);
+  const ChannelPtr& c = check_channel(L, 1);
   if (s.count == 0) {
     throw OperatorError(fmt::format(
         "channel '{}' has no finite samples in the window; choose a window with data", c->name()));
@@ -627,12 +587,12 @@ void open_channel_type(lua_State* L) {
       {"le", guarded<channel_compare<Compare::kLe>>},
       {"between", guarded<channel_between>},
       {"stats", guarded<channel_stats>},
-      {"mean", guarded<channel_stat<&Stats::average>>},
-      {"min", guarded<channel_stat<&Stats::min>>},
-      {"max", guarded<channel_stat<&Stats::max>>},
-      {"std", guarded<channel_stat<&Stats::std>>},
-      {"first", guarded<channel_stat<&Stats::start>>},
-      {"last", guarded<channel_stat<&Stats::end>>},
+      {"mean", guarded<channel_stat<&MeasureRow::average>>},
+      {"min", guarded<channel_stat<&MeasureRow::minimum>>},
+      {"max", guarded<channel_stat<&MeasureRow::maximum>>},
+      {"std", guarded<channel_stat<&MeasureRow::sigma>>},
+      {"first", guarded<channel_stat<&MeasureRow::start>>},
+      {"last", guarded<channel_stat<&MeasureRow::end>>},
       {nullptr, nullptr},
   };
   luaL_newlib(L, methods);

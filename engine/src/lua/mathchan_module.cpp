@@ -11,6 +11,8 @@
 
 #include "lua/script_host.hpp"
 #include "mathchan/atomic_file.hpp"
+#include "mathchan/channel_file.hpp"
+#include "mathchan/graph.hpp"
 #include "mathchan/version.hpp"
 
 namespace mathchan::lua {
@@ -97,6 +99,7 @@ Dataset& check_log(lua_State* L, int index) {
 
 void push_log(lua_State* L, Dataset dataset) {
   auto owned = std::make_shared<Dataset>(std::move(dataset));
+  host(L).report.logs.push_back(owned);
   void* memory = lua_newuserdatauv(L, sizeof(DatasetPtr), 0);
   new (memory) DatasetPtr(std::move(owned));
   luaL_setmetatable(L, kLogType);
@@ -139,6 +142,69 @@ int log_add(lua_State* L) {
   }
   log.put(c);
   push_channel(L, c, false);
+  return 1;
+}
+
+// log:define(name, expression [, {unit=, dialect=}]): an expression channel (docs/channel-files.md)
+// evaluated through the channel graph and added to the log.
+int log_define(lua_State* L) {
+  Dataset& log = check_log(L, 1);
+  const std::string name = luaL_checkstring(L, 2);
+  const std::string expression = luaL_checkstring(L, 3);
+  std::string unit;
+  std::string dialect = "standard";
+  if (lua_istable(L, 4)) {
+    unit = field_string(L, 4, "unit");
+    dialect = field_string(L, 4, "dialect", dialect);
+  }
+  const std::string text =
+      fmt::format("dialect {}\nchannel {}{} = {}\n", to_string(dialect_from_string(dialect)), name,
+                  unit.empty() ? "" : "[" + unit + "]", expression);
+  std::vector<ChannelFile> files{parse_channel_file(text, "expression '" + name + "'")};
+  Dataset inputs = log;
+  if (inputs.contains(name)) {
+    Dataset without(inputs.metadata());
+    for (const auto& c : inputs.channels()) {
+      if (c->name() != name) without.add(c);
+    }
+    inputs = std::move(without);
+  }
+  Graph graph(host(L).registry, std::move(inputs), std::move(files));
+  ChannelPtr c = graph.channel(name);
+  log.put(c);
+  push_channel(L, c);
+  return 1;
+}
+
+// log:load_channels(path [, {constant = value, ...}]): evaluates every definition of a channel
+// file named on the command line (and its includes), adds them to the log and returns them by
+// name.
+int log_load_channels(lua_State* L) {
+  Dataset& log = check_log(L, 1);
+  const std::string path = luaL_checkstring(L, 2);
+  require_readable(host(L), path);
+  GraphOptions options;
+  if (lua_istable(L, 3)) {
+    lua_pushnil(L);
+    while (lua_next(L, 3) != 0) {
+      if (lua_type(L, -2) != LUA_TSTRING || lua_type(L, -1) != LUA_TNUMBER) {
+        throw ScriptError(
+            "constants for load_channels must be names with numbers, e.g. {dx = 3.8}");
+      }
+      options.constants[lua_tostring(L, -2)] = lua_tonumber(L, -1);
+      lua_pop(L, 1);
+    }
+  }
+  Graph graph(host(L).registry, log, load_channel_files({path}), options);
+  const std::vector<std::string> names = graph.definitions();
+  const Dataset evaluated = graph.evaluate(names);
+  lua_createtable(L, 0, static_cast<int>(names.size()));
+  for (const auto& name : names) {
+    const ChannelPtr c = evaluated.at(name);
+    log.put(c);
+    push_channel(L, c);
+    lua_setfield(L, -2, name.c_str());
+  }
   return 1;
 }
 
@@ -195,6 +261,8 @@ void open_log_type(lua_State* L) {
       {"add", guarded<log_add>},
       {"warnings", guarded<log_warnings>},
       {"comments", guarded<log_comments>},
+      {"define", guarded<log_define>},
+      {"load_channels", guarded<log_load_channels>},
       {nullptr, nullptr},
   };
   luaL_newlib(L, methods);
@@ -605,6 +673,7 @@ int mathchan_measure(lua_State* L) {
   const TimeWindow w = check_window(L, 2);
   const std::string title =
       luaL_optstring(L, 3, fmt::format("Measure {:.3f} to {:.3f} s", w.from, w.to).c_str());
+  host(L).report.measure_window = std::make_pair(w.from, w.to);
   ScriptTable table;
   table.title = title;
   table.columns = {"channel", "unit",    "start", "end",   "difference", "max",
