@@ -455,3 +455,20 @@ TEST_F(LuaApi, LoadChannelsOfAFileNotNamedIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(LuaApi, LapsSplitACircleIntoWholeTurns) {
+  // A compass heading turning at 36 deg/s (sampled at 0.3 s, wrapped into 0..360): one lap per
+  // 10 s, so [0.6, 25] holds laps ending at 10.6 s and 20.6 s.
+  (void)run(
+      "local t, v = {}, {}\n"
+      "for i = 1, 101 do t[i] = (i - 1) * 0.3; v[i] = (360 - 36 * t[i]) % 360 end\n"
+      "local h = mathchan.channel{name = 'heading', unit = 'deg', time = t, values = v}\n"
+      "local laps = mathchan.laps(h, {from = 0.6, to = 25})\n"
+      "print(#laps, string.format('%.9f %.9f %.9f', laps[1].from, laps[1].to, laps[2].to))\n"
+      "print(#mathchan.laps(h, {from = 0, to = 9}))\n");
+  EXPECT_EQ(out_, "2\t0.600000000 10.600000000 20.600000000\n0\n");
+}
+
+}  // namespace

@@ -13,6 +13,7 @@
 #include "mathchan/atomic_file.hpp"
 #include "mathchan/channel_file.hpp"
 #include "mathchan/graph.hpp"
+#include "mathchan/units.hpp"
 #include "mathchan/version.hpp"
 
 namespace mathchan::lua {
@@ -512,6 +513,55 @@ int mathchan_where(lua_State* L) {
   return 1;
 }
 
+// mathchan.laps(heading, window) -> the whole laps of a circle inside the window, in order: each
+// lap ends where the unwrapped heading (deg) has turned another 360 degrees since the window's
+// first finite sample (crossing times interpolated). Empty when not even one lap fits.
+int mathchan_laps(lua_State* L) {
+  const ChannelPtr& heading = check_channel(L, 1);
+  const TimeWindow w = check_window(L, 2);
+  double scale = 1.0;
+  if (!heading->unit().empty() && heading->unit() != "deg") {
+    scale = unit_conversion(heading->unit(), "deg").scale;
+  }
+  const TimeBase& time = *heading->time_base();
+  lua_newtable(L);
+  lua_Integer k = 1;
+  bool started = false;
+  double lap_start = 0.0;
+  double start_angle = 0.0;
+  double unwrapped = 0.0;
+  double previous = 0.0;
+  double previous_time = 0.0;
+  double previous_turned = 0.0;
+  int laps = 0;
+  for (std::size_t i = time.lower_index(w.from); i < heading->size() && time[i] <= w.to; ++i) {
+    const double value = (*heading)[i] * scale;
+    if (std::isnan(value)) continue;
+    if (!started) {
+      started = true;
+      lap_start = previous_time = time[i];
+      start_angle = unwrapped = previous = value;
+      continue;
+    }
+    const double step = std::remainder(value - previous, 360.0);
+    unwrapped += step;
+    previous = value;
+    const double turned = std::abs(unwrapped - start_angle);
+    const double target = 360.0 * (laps + 1);
+    if (turned >= target) {
+      const double f = (target - previous_turned) / (turned - previous_turned);
+      const double end = previous_time + f * (time[i] - previous_time);
+      push_window(L, lap_start, end);
+      lua_rawseti(L, -2, k++);
+      lap_start = end;
+      ++laps;
+    }
+    previous_turned = turned;
+    previous_time = time[i];
+  }
+  return 1;
+}
+
 // ---- results
 
 // mathchan.value(name, value [, unit [, description]]) or mathchan.value{name=, value=, unit=}
@@ -954,14 +1004,23 @@ void open_mathchan_module(lua_State* L) {
   open_channel_type(L);
   open_log_type(L);
   const luaL_Reg functions[] = {
-      {"params", guarded<mathchan_params>},       {"open", guarded<mathchan_open>},
-      {"channel", guarded<mathchan_channel>},     {"call", guarded<mathchan_call>},
-      {"apply", guarded<mathchan_apply>},         {"operators", guarded<mathchan_operators>},
-      {"window", guarded<mathchan_window>},       {"where", guarded<mathchan_where>},
-      {"value", guarded<mathchan_value>},         {"check", guarded<mathchan_check>},
-      {"table", guarded<mathchan_table>},         {"plot", guarded<mathchan_plot>},
-      {"measure", guarded<mathchan_measure>},     {"write_text", guarded<mathchan_write_text>},
-      {"write_log", guarded<mathchan_write_log>}, {nullptr, nullptr},
+      {"params", guarded<mathchan_params>},
+      {"open", guarded<mathchan_open>},
+      {"channel", guarded<mathchan_channel>},
+      {"call", guarded<mathchan_call>},
+      {"apply", guarded<mathchan_apply>},
+      {"operators", guarded<mathchan_operators>},
+      {"window", guarded<mathchan_window>},
+      {"where", guarded<mathchan_where>},
+      {"laps", guarded<mathchan_laps>},
+      {"value", guarded<mathchan_value>},
+      {"check", guarded<mathchan_check>},
+      {"table", guarded<mathchan_table>},
+      {"plot", guarded<mathchan_plot>},
+      {"measure", guarded<mathchan_measure>},
+      {"write_text", guarded<mathchan_write_text>},
+      {"write_log", guarded<mathchan_write_log>},
+      {nullptr, nullptr},
   };
   luaL_newlib(L, functions);
   ScriptHost& h = host(L);
