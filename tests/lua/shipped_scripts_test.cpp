@@ -66,3 +66,43 @@ INSTANTIATE_TEST_SUITE_P(BothDirections, EceR79Script,
                          case_name);
 
 }  // namespace
+
+namespace {
+
+// ISO 7401 on an exact simulated step steer at 1 kHz (Abe's car, 80 km/h, 4 m/s^2) against the
+// reference case computed independently in numerics.json: every value within 1 %.
+TEST(Iso7401Script, MatchesTheReferenceStepSteer) {
+  const auto reference = mathchan::test::numerics_case("iso7401_step_abe_80kmh");
+  MATHCHAN_REQUIRE_SHARED(reference);
+  // The antenna 0.5 m behind the CoG: the script moves the sideslip forward with cog_dx.
+  std::map<std::string, ParamValue, std::less<>> params{
+      {"rate", 1000.0}, {"dual_antenna", 1.0}, {"antenna_x", -0.5}, {"antenna_y", 0.0}};
+  for (const char* noise :
+       {"gps_latency", "gps_velocity_noise", "gps_position_noise", "gps_height_noise",
+        "gps_dropouts", "dual_heading_noise", "imu_yaw_bias", "imu_yaw_scale_error",
+        "imu_yaw_noise", "imu_accel_bias", "imu_accel_noise", "steering_noise"}) {
+    params[noise] = 0.0;
+  }
+  const mathchan::SimulationResult sim = mathchan::simulate("iso7401_step_steer", params);
+  mathchan::Registry registry;
+  mathchan::register_signal(registry);
+  mathchan::ScriptOptions options;
+  options.logs = {"step.vbo"};
+  options.set = {{"cog_dx", "0.5"}};
+  options.open_log = [&](const std::string&) { return sim.log; };
+  const ScriptReport report = mathchan::run_script(
+      mathchan::test::source_dir() + "/scripts/iso7401_step_steer.lua", registry, options);
+  const auto& r = reference->at("result");
+  const auto near = [&](const char* name, double expected) {
+    EXPECT_NEAR(value_of(report, name), expected, 0.01 * std::abs(expected)) << name;
+  };
+  near("yaw_rate_response_time", r.at("yaw_rate_response_time_s").get<double>());
+  near("yaw_rate_peak_time", r.at("yaw_rate_peak_time_s").get<double>());
+  near("yaw_rate_overshoot", r.at("yaw_rate_overshoot").get<double>());
+  near("yaw_rate_ss", r.at("yaw_rate_ss_deg_s").get<double>());
+  near("sideslip_ss", r.at("sideslip_ss_deg").get<double>());
+  near("TB", r.at("TB_s_deg").get<double>());
+  EXPECT_TRUE(report.passed());
+}
+
+}  // namespace
