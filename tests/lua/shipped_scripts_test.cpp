@@ -106,3 +106,33 @@ TEST(Iso7401Script, MatchesTheReferenceStepSteer) {
 }
 
 }  // namespace
+
+namespace {
+
+class Iso4138Script : public ::testing::TestWithParam<std::string> {};
+
+// ISO 4138 on a simulated constant-radius run (default sensor noise, antenna 0.5 m behind the
+// CoG) against the single-track model's closed-form gradients in the simulator's summary.
+TEST_P(Iso4138Script, GradientsMatchTheSimulatorTruth) {
+  const std::map<std::string, ParamValue, std::less<>> params{
+      {"direction", GetParam()}, {"dual_antenna", 1.0}, {"antenna_x", -0.5}, {"antenna_y", 0.0}};
+  const mathchan::SimulationResult sim = mathchan::simulate("iso4138_constant_radius", params);
+  mathchan::Registry registry;
+  mathchan::register_signal(registry);
+  mathchan::ScriptOptions options;
+  options.logs = {"circle.vbo"};
+  options.set = {{"cog_dx", "0.5"}};
+  options.open_log = [&](const std::string&) { return sim.log; };
+  const ScriptReport report = mathchan::run_script(
+      mathchan::test::source_dir() + "/scripts/iso4138_steady_state.lua", registry, options);
+  for (const char* name :
+       {"steering_wheel_angle_gradient", "understeer_gradient", "sideslip_gradient"}) {
+    const double truth = sim.summary.at(name).value;
+    EXPECT_NEAR(value_of(report, name), truth, 0.02 * std::abs(truth))
+        << name << " [" << sim.summary.at(name).unit << "]";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothDirections, Iso4138Script, ::testing::Values("left", "right"));
+
+}  // namespace
