@@ -47,6 +47,16 @@ add_library(mathchan_engine SHARED
   src/plot.cpp
   src/report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  src/io/csv_reader.cpp
+  src/io/log_builder.cpp
+  src/io/mapped_file.cpp
+  src/io/producer_profile.cpp
+  src/io/row_parser.cpp
+  src/io/text.cpp
+  src/io/time_policy.cpp
+  src/io/vbo_reader.cpp
+  src/io/vbo_writer.cpp
+  src/log_io.cpp
   src/plugin.cpp
   src/registry.cpp
   src/simulator/car_scenarios.cpp
@@ -75,7 +85,7 @@ target_include_directories(mathchan_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_compile_definitions(mathchan_engine PRIVATE MATHCHAN_BUILDING_ENGINE)
 target_link_libraries(mathchan_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt PkgConfig::MUPARSER PkgConfig::LUA PkgConfig::PLPLOT OpenSSL::Crypto nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt FastFloat::fast_float PkgConfig::MUPARSER PkgConfig::LUA PkgConfig::PLPLOT OpenSSL::Crypto nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS} Threads::Threads mathchan_warnings)
 # xsimd's exported target names xtl (its optional complex-number support), which Debian ships
 # separately; only the headers are needed.

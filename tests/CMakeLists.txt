@@ -75,6 +75,10 @@ mathchan_test(simulator_scenarios_test SOURCES unit/simulator_scenarios_test.cpp
 mathchan_test(script_sandbox_test SOURCES lua/script_sandbox_test.cpp)
 mathchan_test(lua_api_test SOURCES lua/lua_api_test.cpp LIBS mathchan::signal)
 mathchan_test(run_command_test SOURCES cli/run_command_test.cpp)
+mathchan_test(vbo_reader_test SOURCES io/vbo_reader_test.cpp)
+mathchan_test(csv_reader_test SOURCES io/csv_reader_test.cpp)
+mathchan_test(log_writer_test SOURCES io/log_writer_test.cpp)
+mathchan_test(log_commands_test SOURCES cli/log_commands_test.cpp)
 
 if(MATHCHAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -3,6 +3,8 @@ add_executable(mathchan
   commands.cpp
   operators_command.cpp
   run_command.cpp
+  info_command.cpp
+  convert_command.cpp
 )
 target_link_libraries(mathchan PRIVATE mathchan::engine mathchan::signal fmt::fmt CLI11::CLI11
                                        nlohmann_json::nlohmann_json mathchan_warnings)

@@ -6,6 +6,8 @@ std::vector<Command> all_commands() {
   return {
       operators_command(),
       run_command(),
+      info_command(),
+      convert_command(),
   };
 }
 

@@ -68,6 +68,7 @@ const std::vector<Named>& table() {
       {"degree", make({0, 0, 0, 1, 0, 0}, kDeg)},
       {"\u00b0", make({0, 0, 0, 1, 0, 0}, kDeg)},
       {"\xb0", make({0, 0, 0, 1, 0, 0}, kDeg)},
+      {"arcmin", make({0, 0, 0, 1, 0, 0}, kDeg / 60.0)},
       {"rev", make({0, 0, 0, 1, 0, 0}, 2.0 * std::numbers::pi)},
       {"rpm", make({0, 0, -1, 1, 0, 0}, 2.0 * std::numbers::pi / 60.0)},
       {"dps", make({0, 0, -1, 1, 0, 0}, kDeg)},
@@ -87,6 +88,8 @@ const std::vector<Named>& table() {
       {"a", make({0, 0, 0, 0, 1, 0}, 1.0)},
       {"ma", make({0, 0, 0, 0, 1, 0}, 0.001)},
       {"v", make({2, 1, -3, 0, -1, 0}, 1.0)},
+      {"volts", make({2, 1, -3, 0, -1, 0}, 1.0)},
+      {"volt", make({2, 1, -3, 0, -1, 0}, 1.0)},
       {"mv", make({2, 1, -3, 0, -1, 0}, 0.001)},
       // temperature
       {"k", make({0, 0, 0, 0, 0, 1}, 1.0)},

@@ -86,3 +86,12 @@ TEST(Units, EmptyIsDimensionless) {
   EXPECT_TRUE(units_compatible("", "%"));
   EXPECT_FALSE(units_compatible("", "m"));
 }
+
+TEST(Units, ArcMinutesAndVoltsAsLogsWriteThem) {
+  // VBOX latitude/longitude are total minutes of arc: 3141.68909263' = 52.3614848772 deg
+  EXPECT_NEAR(unit_conversion("arcmin", "deg").apply(3141.68909263), 52.3614848771667, 1e-12);
+  EXPECT_NEAR(unit_conversion("arcmin", "rad").apply(60.0), std::numbers::pi / 180.0, 1e-15);
+  EXPECT_FALSE(units_compatible("arcmin", "s")) << "minutes of arc are not minutes of time";
+  EXPECT_TRUE(units_compatible("volts", "W/A"));
+  EXPECT_NEAR(unit_conversion("volts", "V").apply(1.25), 1.25, 1e-15);
+}

@@ -7,6 +7,7 @@
 
 #include "mathchan/channel.hpp"
 #include "mathchan/export.hpp"
+#include "mathchan/time_defects.hpp"
 
 namespace mathchan {
 
@@ -25,6 +26,7 @@ struct FileMetadata {
   std::vector<std::string> comments;      ///< free text of a [comments] section
   std::vector<RawSection> unknown_sections;
   std::vector<std::string> warnings;  ///< everything the reader noticed and repaired
+  TimeDefects time_defects;           ///< the reader's report on the time column
   std::map<std::string, std::string> attributes;
 };
 

@@ -13,7 +13,7 @@
 namespace mathchan {
 
 /// Bumped whenever a type in engine/include/mathchan/ changes layout.
-inline constexpr int kPluginAbiVersion = 1;
+inline constexpr int kPluginAbiVersion = 2;
 
 inline constexpr const char* kPluginAbiSymbol = "mathchan_plugin_abi_version";
 inline constexpr const char* kPluginRegisterSymbol = "mathchan_plugin_register";

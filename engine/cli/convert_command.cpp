@@ -1,0 +1,41 @@
+#include <memory>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "commands.hpp"
+#include "mathchan/log_io.hpp"
+
+namespace mathchan::cli {
+
+Command convert_command() {
+  return {"convert", "Convert a log between .vbo and .csv (format from the extension)",
+          [](CLI::App& app, Context& context) -> Action {
+            auto input = std::make_shared<std::string>();
+            auto output = std::make_shared<std::string>();
+            auto no_units = std::make_shared<bool>(false);
+            app.add_option("IN", *input, "Log to read (.vbo, .csv)")->required();
+            app.add_option("OUT", *output, "File to write (.vbo, .csv); never one of the inputs")
+                ->required();
+            app.add_flag("--no-unit-row", *no_units, "CSV output: no second row with the units");
+            return [input, output, no_units, &context]() {
+              const Dataset dataset = read_log(*input);
+              WriteOptions options;
+              options.csv_unit_row = !*no_units;
+              options.inputs = {*input};
+              write_log(dataset, *output, options);
+              if (!context.quiet) {
+                for (const auto& w : dataset.metadata().warnings) {
+                  context.err << "mathchan: warning: " << w << '\n';
+                }
+                context.err << fmt::format("mathchan: wrote '{}' ({} channels, {} samples)\n",
+                                           *output, dataset.size(),
+                                           dataset.empty() ? 0 : dataset.channels()[0]->size());
+              }
+              return 0;
+            };
+          }};
+}
+
+}  // namespace mathchan::cli
