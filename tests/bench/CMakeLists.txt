@@ -14,3 +14,9 @@ target_compile_definitions(expression_bench PRIVATE
   MATHCHAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MATHCHAN_PYTHON3="${Python3_EXECUTABLE}"
   MATHCHAN_NUMPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/radius_numpy.py")
+
+# .vbo load speed and peak memory (tests/bench/compare_pandas.sh compares the whole process
+# with pandas.read_csv on the same file).
+add_executable(log_read_bench log_read_bench.cpp)
+target_link_libraries(log_read_bench PRIVATE mathchan::engine benchmark::benchmark fmt::fmt
+                                             mathchan_warnings)

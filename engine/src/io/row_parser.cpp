@@ -237,10 +237,17 @@ ParsedRows parse_rows(const MappedFile& file, std::size_t begin, std::size_t end
   }
   // Line counts first, so every chunk knows where its rows go before parsing.
   std::vector<std::size_t> counts(threads, 0);
-  auto count_lines = [text](std::size_t from, std::size_t to, std::size_t& count) {
-    const std::string_view part = text.substr(from, to - from);
-    const auto newlines = static_cast<std::size_t>(std::count(part.begin(), part.end(), '\n'));
-    count = newlines + (!part.empty() && part.back() != '\n' ? 1 : 0);
+  // Windows of the mapping are released as soon as they are counted, so the text is never
+  // resident in full next to the values.
+  auto count_lines = [text, &file](std::size_t from, std::size_t to, std::size_t& count) {
+    constexpr std::size_t kWindow = std::size_t{8} << 20;
+    std::size_t newlines = 0;
+    for (std::size_t window = from; window < to; window += kWindow) {
+      const std::string_view part = text.substr(window, std::min(kWindow, to - window));
+      newlines += static_cast<std::size_t>(std::count(part.begin(), part.end(), '\n'));
+      file.release(window, window + part.size());
+    }
+    count = newlines + (to > from && text[to - 1] != '\n' ? 1 : 0);
   };
   {
     std::vector<std::thread> pool;
