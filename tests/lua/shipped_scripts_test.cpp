@@ -136,3 +136,36 @@ TEST_P(Iso4138Script, GradientsMatchTheSimulatorTruth) {
 INSTANTIATE_TEST_SUITE_P(BothDirections, Iso4138Script, ::testing::Values("left", "right"));
 
 }  // namespace
+
+namespace {
+
+class RadiusFrontCornerScript : public ::testing::TestWithParam<std::string> {};
+
+// The app note's run (default sensor noise, gyro bias and scale error) against the simulator's
+// exact radii at the antenna and at the front corner: within 0.5 %.
+TEST_P(RadiusFrontCornerScript, RadiiMatchTheSimulatorTruth) {
+  const std::map<std::string, ParamValue, std::less<>> params{{"direction", GetParam()},
+                                                              {"second_antenna", 1.0}};
+  const mathchan::SimulationResult sim = mathchan::simulate("app_note", params);
+  mathchan::Registry registry;
+  mathchan::register_signal(registry);
+  mathchan::ScriptOptions options;
+  options.logs = {"appnote.vbo"};
+  // The point is the scenario's (3.79, 1.25) m from the antenna, the script's default.
+  options.set = {{"validation", "Velocity_POI"}};
+  options.open_log = [&](const std::string&) { return sim.log; };
+  const ScriptReport report = mathchan::run_script(
+      mathchan::test::source_dir() + "/scripts/radius_front_corner.lua", registry, options);
+  const double r_ref = std::abs(sim.summary.at("radius_antenna").value);
+  const double r_poi = std::abs(sim.summary.at("radius_poi").value);
+  EXPECT_NEAR(value_of(report, "R_ref"), r_ref, 0.005 * r_ref);
+  EXPECT_NEAR(value_of(report, "R_poi"), r_poi, 0.005 * r_poi);
+  EXPECT_LT(std::abs(value_of(report, "error_percent")), 0.5);
+  ASSERT_FALSE(report.tables.empty());
+  EXPECT_EQ(report.tables[0].rows.size(), 3u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothDirections, RadiusFrontCornerScript,
+                         ::testing::Values("right", "left"));
+
+}  // namespace
