@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "mathchan/atomic_file.hpp"
 #include "mathchan/error.hpp"
+#include "mathchan/log_io.hpp"
 #include "mathchan/measure.hpp"
 #include "mathchan/report.hpp"
 #include "mathchan/script.hpp"
@@ -296,6 +297,10 @@ Command run_command() {
           options.logs.assign(o->positional.begin() + 1, o->positional.end());
           options.set = parse_set(o->set);
           options.limits = limits;
+          options.open_log = [](const std::string& path) { return read_log(path); };
+          options.write_log = [](const Dataset& dataset, const std::string& path) {
+            write_log(dataset, path);
+          };
           const bool json_to_stdout = o->json == "-";
           std::ostream& printed = json_to_stdout ? context.err : context.out;
           options.print = [&printed](const std::string& line) { printed << line << '\n'; };

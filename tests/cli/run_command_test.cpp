@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "mathchan/log_io.hpp"
+#include "mathchan/simulator.hpp"
 #include "support/run_cli.hpp"
 #include "support/test_paths.hpp"
 
@@ -117,6 +119,22 @@ TEST_F(RunCommand, JsonOverTheScriptIsRefused) {
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), kGrowthScript);
+}
+
+TEST_F(RunCommand, EceR79ScriptGivesTheVerdictOnASimulatedVboLog) {
+  for (const double growth : {0.55, 0.85}) {
+    const auto sim = mathchan::simulate("un_r79_trailer", {{"growth", growth}, {"seed", 3.0}});
+    const std::string log = dir_ + "/r79.vbo";
+    mathchan::write_log(sim.log, log);
+    const auto r =
+        run_cli({"run", mathchan::test::source_dir() + "/scripts/ece_r79_trailer_circle.lua", log,
+                 "--json", "-"});
+    EXPECT_EQ(r.exit_code, growth < 0.7 ? 0 : 1) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_NEAR(j.at("values").at("delta_R").at("value").get<double>(),
+                sim.summary.at("R25_minus_R5").value, 0.05);
+    EXPECT_EQ(j.at("verdict"), growth < 0.7 ? "pass" : "fail");
+  }
 }
 
 TEST_F(RunCommand, UnknownParameterIsAUsageError) {
