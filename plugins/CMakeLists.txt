@@ -15,3 +15,4 @@ endfunction()
 
 add_subdirectory(signal)
 add_subdirectory(example)
+add_subdirectory(vehicle)

@@ -6,5 +6,5 @@ add_executable(mathchan
   info_command.cpp
   convert_command.cpp
 )
-target_link_libraries(mathchan PRIVATE mathchan::engine mathchan::signal fmt::fmt CLI11::CLI11
+target_link_libraries(mathchan PRIVATE mathchan::engine mathchan::signal mathchan::vehicle fmt::fmt CLI11::CLI11
                                        nlohmann_json::nlohmann_json mathchan_warnings)

@@ -12,12 +12,16 @@
 #include "mathchan/plugin.hpp"
 #include "mathchan/version.hpp"
 #include "signal/register_signal.hpp"
+#include "vehicle/register_vehicle.hpp"
 
 namespace {
 
 using mathchan::ExitCode;
 
-void register_builtins(mathchan::Registry& registry) { mathchan::register_signal(registry); }
+void register_builtins(mathchan::Registry& registry) {
+  mathchan::register_signal(registry);
+  mathchan::register_vehicle(registry);
+}
 
 std::vector<std::string> plugin_path_from_environment() {
   std::vector<std::string> folders;
