@@ -81,7 +81,9 @@ Operator radius_at_point_operator() {
   info.params = offset_params();
   info.params.push_back(straight_curvature_param());
   info.params.push_back(min_speed_param(0.5, "speed at M below which no radius is computed"));
-  info.params.push_back({"absolute", "", 0.0, "1 = return |R_P| instead of the signed radius"});
+  info.params.push_back(
+      {"absolute", "", 0.0,
+       "1 = return the distance (magnitude of R_P) instead of the signed radius"});
   return {std::move(info), [](const OperatorArgs& args) {
             constexpr std::string_view kName = "radius_at_point";
             const TimeBasePtr& time = common_time_base(kName, args);
@@ -191,10 +193,13 @@ Operator radius_cosine_rule_operator() {
            "positive clockwise), A = 90° − (True_Head − Heading) + atan(dy/dx) in "
            "degrees, a = sqrt(c² + b² − 2·c·b·cos A) with c = sqrt(dx² + dy²). "
            "True_Head − Heading is the ISO sideslip (VBOX `Slip_Angle`); absent = 0. "
-           "**Right-hand (clockwise) turns only**, and only for points ahead of the "
-           "antenna (`dx` > 0, as the app note requires): in a left turn b is negative "
-           "and the result is wrong. Use `radius_at_point`, which is exact in both "
-           "directions and for any point. With `app_note_constants` = 1, V and the yaw "
+           "The app note gives it for **right-hand (clockwise) runs** and asks to "
+           "invert b and swap the headings for anticlockwise ones; computed as here, "
+           "with b keeping the sign of V/YawRate (negative in a left turn), the same "
+           "formula holds in both directions. It needs points ahead of the antenna "
+           "(`dx` > 0: it uses atan(dy/dx), not atan2). Prefer `radius_at_point`, "
+           "which is the same for those points and also right for any other point, "
+           "and signed. With `app_note_constants` = 1, V and the yaw "
            "rate are converted with the app note's 0.2777 and 0.0174 (speed in km/h, "
            "yaw rate in deg/s), which makes b 0.28 % too large, exactly as VBOX Tools "
            "computes it. Unsigned; NaN where the yaw rate is 0 or an input is NaN.\n\n",
@@ -206,38 +211,37 @@ Operator radius_cosine_rule_operator() {
       {"dy", "m", 0.0, "distance of the point P to the left of the antenna (the app note's dy)"},
       {"app_note_constants", "", 0.0,
        "1 = convert units with the app note's 0.2777 and 0.0174 like VBOX Tools"}};
-  return {std::move(info), [](const OperatorArgs& args) {
-            constexpr std::string_view kName = "radius_cosine_rule";
-            const TimeBasePtr& time = common_time_base(kName, args);
-            const double dx = finite(kName, args.params, "dx");
-            const double dy = finite(kName, args.params, "dy");
-            if (dx <= 0.0) {
-              throw OperatorError(fmt::format(
-                  "operator 'radius_cosine_rule': parameter 'dx' must be > 0 (the app note's "
-                  "form only works for points ahead of the antenna), got {}; use "
-                  "'radius_at_point' for other points",
-                  dx));
-            }
-            const bool app_note = flag(kName, args.params, "app_note_constants");
-            const PointInputs in = read_point_inputs(args);
-            const double c = std::hypot(dx, dy);
-            const double angle_offset = std::atan(dy / dx) * kRadToDeg;
-            std::vector<double> radius(in.speed.size(), kNaN);
-            for (std::size_t i = 0; i < radius.size(); ++i) {
-              const double yaw_rate_clockwise = -in.yaw_rate[i];
-              const double b = app_note ? (in.speed[i] * 3.6 * 0.2777) /
-                                              (yaw_rate_clockwise * kRadToDeg * 0.0174)
-                                        : in.speed[i] / yaw_rate_clockwise;
-              const double angle_a = 90.0 - in.sideslip[i] * kRadToDeg + angle_offset;
-              const double a =
-                  std::sqrt(c * c + b * b - 2.0 * c * b * std::cos(angle_a * kDegToRad));
-              if (std::isfinite(a)) radius[i] = a;
-            }
-            return OperatorResult{
-                {make_channel(output_name(kName, args), "m", SignConvention::kNone, time,
-                              std::move(radius), "app note radius a (clockwise turns only)")},
-                {}};
-          }};
+  return {
+      std::move(info), [](const OperatorArgs& args) {
+        constexpr std::string_view kName = "radius_cosine_rule";
+        const TimeBasePtr& time = common_time_base(kName, args);
+        const double dx = finite(kName, args.params, "dx");
+        const double dy = finite(kName, args.params, "dy");
+        if (dx <= 0.0) {
+          throw OperatorError(fmt::format(
+              "operator 'radius_cosine_rule': parameter 'dx' must be > 0 (the app note's "
+              "form only works for points ahead of the antenna), got {}; use "
+              "'radius_at_point' for other points",
+              dx));
+        }
+        const bool app_note = flag(kName, args.params, "app_note_constants");
+        const PointInputs in = read_point_inputs(args);
+        const double c = std::hypot(dx, dy);
+        const double angle_offset = std::atan(dy / dx) * kRadToDeg;
+        std::vector<double> radius(in.speed.size(), kNaN);
+        for (std::size_t i = 0; i < radius.size(); ++i) {
+          const double yaw_rate_clockwise = -in.yaw_rate[i];
+          const double b =
+              app_note ? (in.speed[i] * 3.6 * 0.2777) / (yaw_rate_clockwise * kRadToDeg * 0.0174)
+                       : in.speed[i] / yaw_rate_clockwise;
+          const double angle_a = 90.0 - in.sideslip[i] * kRadToDeg + angle_offset;
+          const double a = std::sqrt(c * c + b * b - 2.0 * c * b * std::cos(angle_a * kDegToRad));
+          if (std::isfinite(a)) radius[i] = a;
+        }
+        return OperatorResult{{make_channel(output_name(kName, args), "m", SignConvention::kNone,
+                                            time, std::move(radius), "app note radius a")},
+                              {}};
+      }};
 }
 
 }  // namespace mathchan::vehicle

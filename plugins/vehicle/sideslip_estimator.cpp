@@ -74,9 +74,15 @@ class WindowStats {
     const double denominator = n * s.xx - s.x * s.x;
     if (denominator <= 0.0) return false;
     const double slope = (n * s.xy - s.x * s.y) / denominator;
-    const double mean_r = s.r / n;
-    const double spread = std::sqrt(std::max(s.rr / n - mean_r * mean_r, 0.0));
-    return std::abs(slope) <= rate && spread <= rate;
+    return std::abs(slope) <= rate && yaw_rate_spread(i, j) <= rate;
+  }
+
+  // Standard deviation of the yaw rate over [i, j].
+  [[nodiscard]] double yaw_rate_spread(std::size_t i, std::size_t j) const {
+    const Sums s = sums(i, j);
+    const auto n = static_cast<double>(j - i + 1);
+    const double mean = s.r / n;
+    return std::sqrt(std::max(s.rr / n - mean * mean, 0.0));
   }
 
   [[nodiscard]] double mean_yaw_rate(std::size_t i, std::size_t j) const {
@@ -97,8 +103,8 @@ class WindowStats {
 };
 
 // The first (or, with `from_end`, the last) straight window of at least anchor_duration inside
-// [lower, run.end), grown sample by sample while the yaw rate stays within straight_rate of the
-// window's mean: so it stops at the turn-in instead of averaging part of it.
+// [lower, run.end), then grown sample by sample while the yaw rate stays near the window's mean:
+// so it stops at the turn-in instead of averaging part of it into the bias.
 std::optional<Segment> find_straight(std::span<const double> t, std::span<const double> course,
                                      std::span<const double> yaw_rate, Segment run,
                                      std::size_t lower, const SideslipGpsOptions& options,
@@ -134,9 +140,13 @@ std::optional<Segment> find_straight(std::span<const double> t, std::span<const 
     }
   }
   if (!found) return std::nullopt;
+  // Grow while the yaw rate stays within 4 σ of the window's mean (σ its own noise, at least
+  // straight_rate/25 and at most straight_rate).
   const double mean = stats.mean_yaw_rate(found->begin, found->end - 1);
-  while (found->end < run.end && std::abs(yaw_rate[found->end] - mean) <= rate) ++found->end;
-  while (found->begin > lower && std::abs(yaw_rate[found->begin - 1] - mean) <= rate) {
+  const double limit =
+      std::clamp(4.0 * stats.yaw_rate_spread(found->begin, found->end - 1), rate / 25.0, rate);
+  while (found->end < run.end && std::abs(yaw_rate[found->end] - mean) <= limit) ++found->end;
+  while (found->begin > lower && std::abs(yaw_rate[found->begin - 1] - mean) <= limit) {
     --found->begin;
   }
   return found;

@@ -29,8 +29,9 @@ constexpr const char* kMethodText =
     "mean of β over the window is set to it, which averages the heading noise. The window is "
     "`t_start`…`t_end`, or found automatically in each valid segment: the first stretch of at "
     "least `anchor_duration` whose least-squares course slope and yaw-rate standard deviation are "
-    "both within `straight_rate`, grown sample by sample while the yaw rate stays within "
-    "`straight_rate` of its mean (so it stops at the turn-in). **Gyro bias** = mean yaw rate over "
+    "both within `straight_rate`, grown sample by sample while the yaw rate stays within 4 σ of "
+    "its mean (σ its noise in the window, at least `straight_rate`/25, at most `straight_rate`), "
+    "so it stops at the turn-in. **Gyro bias** = mean yaw rate over "
     "the anchor window (nothing rotates in a straight), subtracted everywhere "
     "(`estimate_bias` = 0 keeps the raw yaw rate). **Drift correction** (`drift_correction` = 1): "
     "where β ≈ `anchor_sideslip` again on a later straight (`drift_t_start`…`drift_t_end`, or "
@@ -192,7 +193,8 @@ Operator radius_at_point_one_antenna_operator() {
   info.params = {{"dx", "m", 0.0, "position of the point P forward of the antenna"},
                  {"dy", "m", 0.0, "position of the point P to the left of the antenna"},
                  straight_curvature_param(),
-                 {"absolute", "", 0.0, "1 = return |R_P| instead of the signed radius"}};
+                 {"absolute", "", 0.0,
+                  "1 = return the distance (magnitude of R_P) instead of the signed radius"}};
   for (auto& p : sideslip_params()) info.params.push_back(std::move(p));
   return {std::move(info), [](const OperatorArgs& args) {
             constexpr std::string_view kName = "radius_at_point_one_antenna";
