@@ -238,5 +238,43 @@ TEST_P(VehicleSimulation, VboxAndRaceboxConventionsGiveTheSameAnswer) {
        r.call("path_radius", {log.at("velocity"), heading}));
 }
 
+TEST_P(VehicleSimulation, LocalPositionFollowsTheTrueTrack) {
+  const auto sim = run(GetParam(), {{"gps_position_noise", 0.0}});
+  const auto out =
+      vehicle().call("local_position", {sim.log.at("latitude_deg"), sim.log.at("longitude_deg")});
+  const auto& east = *out.channels[0];
+  const auto& north = *out.channels[1];
+  const auto& true_east = *sim.truth.at("east_antenna");
+  const auto& true_north = *sim.truth.at("north_antenna");
+  // The simulator maps metres to degrees linearly with the origin's radii; over this 100 m track
+  // that differs from the exact tangent plane by under a millimetre.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < east.size(); ++i) {
+    worst = std::max(worst, std::hypot(east[i] - (true_east[i] - true_east[0]),
+                                       north[i] - (true_north[i] - true_north[0])));
+  }
+  EXPECT_LT(worst, 0.005);
+  std::cout << fmt::format("[ measured ] local_position {}: largest distance to truth {:.2e} m\n",
+                           GetParam(), worst);
+}
+
+TEST_P(VehicleSimulation, CircleFitOfTheAntennaTrackGivesItsRadius) {
+  // Default GPS position noise (2 cm per component); the steady circle from 10 s on.
+  const auto sim = run(GetParam());
+  const auto track =
+      vehicle().call("local_position", {sim.log.at("latitude_deg"), sim.log.at("longitude_deg")});
+  const auto fit = vehicle().call("circle_fit", {track.channels[0], track.channels[1]},
+                                  Params{{"t_start", 10.0}});
+  const double truth = std::abs(sim.summary.at("radius_antenna").value);
+  EXPECT_NEAR(fit.values.at("radius").value, truth, 0.01);
+  EXPECT_NEAR(fit.values.at("rms_residual").value, 0.02, 0.005);
+  EXPECT_GT(fit.values.at("arc_deg").value, 300.0);  // 20 s at 16 °/s
+  std::cout << fmt::format(
+      "[ measured ] circle_fit {}: radius {:.4f} m (truth {:.4f} m), RMS residual {:.4f} m, arc "
+      "{:.0f}°\n",
+      GetParam(), fit.values.at("radius").value, truth, fit.values.at("rms_residual").value,
+      fit.values.at("arc_deg").value);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothDirections, VehicleSimulation, ::testing::Values("left", "right"),
                          [](const auto& p) { return p.param; });
