@@ -84,7 +84,8 @@ mathchan_test(log_commands_test SOURCES cli/log_commands_test.cpp)
 foreach(vehicle_test radius_of_turn curvature path_radius lateral_acceleration radius_at_point
         radius_cosine_rule sideslip_gps radius_at_point_one_antenna sideslip_dual_antenna
         sideslip_optical local_position circle_fit)
-  mathchan_test(${vehicle_test}_test SOURCES plugins/${vehicle_test}_test.cpp LIBS mathchan::vehicle)
+  mathchan_test(${vehicle_test}_operator_test SOURCES plugins/${vehicle_test}_test.cpp
+                LIBS mathchan::vehicle)
 endforeach()
 mathchan_test(vehicle_simulation_test SOURCES plugins/vehicle_simulation_test.cpp
               LIBS mathchan::vehicle)
