@@ -89,6 +89,7 @@ foreach(vehicle_test radius_of_turn curvature path_radius lateral_acceleration r
 endforeach()
 mathchan_test(vehicle_simulation_test SOURCES plugins/vehicle_simulation_test.cpp
               LIBS mathchan::vehicle)
+
 if(MATHCHAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
