@@ -1,9 +1,12 @@
 #include "simulator/sensor_suite.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "mathchan/units.hpp"
 #include "simulator/normal_source.hpp"
@@ -125,6 +128,21 @@ void add_derived_channels(Dataset& log) {
   log.add(derived_channel("speed_mps", "m/s", "speed over ground in m/s", speed, std::move(mps)));
 }
 
+/// VBOX time channel: UTC time of day as the number HHMMSS.SSS, parsed from its text so it has
+/// the same bits as a reader's.
+std::vector<double> time_of_day(const TimeBase& time) {
+  const double utc = time.utc_start().value_or(0.0);
+  std::vector<double> out(time.size());
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const auto ms = static_cast<long long>(std::llround((utc + time[i]) * 1000.0)) % 86'400'000LL;
+    const long long s = ms / 1000;
+    const std::string text =
+        fmt::format("{:02}{:02}{:02}.{:03}", s / 3600, (s / 60) % 60, s % 60, ms % 1000);
+    std::from_chars(text.data(), text.data() + text.size(), out[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 Dataset record_log(const Motion& motion, const Rig& rig, const SensorSuite& sensors,
@@ -224,6 +242,10 @@ Dataset record_log(const Motion& motion, const Rig& rig, const SensorSuite& sens
   metadata.format = "vbo";
   metadata.producer = "vbox";
   Dataset log(std::move(metadata));
+  ChannelPtr clock = make_channel(kTime, time, time_of_day(*time));
+  ChannelInfo clock_info = clock->info();
+  clock_info.attributes.insert_or_assign("decimals", std::string(1, '3'));
+  log.add(clock->with_info(std::move(clock_info)));
   log.add(make_channel(kSats, time, std::move(sats)));
   log.add(make_channel(kLatitude, time, std::move(lat)));
   log.add(make_channel(kLongitude, time, std::move(lon)));

@@ -20,6 +20,7 @@ struct VboxChannel {
 
 inline constexpr auto kNoSign = SignConvention::kNone;
 
+inline constexpr VboxChannel kTime{"time", "time", "time", "", kNoSign, "time", true};
 inline constexpr VboxChannel kSats{"sats", "sats", "satellites", "", kNoSign, "sats", true};
 inline constexpr VboxChannel kLatitude{"lat", "lat", "latitude", "arcmin", kNoSign, "lat", true};
 inline constexpr VboxChannel kLongitude{"long",  "long", "longitude", "arcmin",
@@ -30,7 +31,7 @@ inline constexpr VboxChannel kHeading{
     "heading", "heading", "heading", "deg", SignConvention::kCompass, "", true};
 inline constexpr VboxChannel kHeight{"height", "height", "height", "m", kNoSign, "", true};
 inline constexpr VboxChannel kVerticalVelocity{
-    "vert_vel", "vert-vel", "vertical velocity kmh", "km/h", kNoSign, "", true};
+    "vert_vel", "vert_vel", "vertical velocity kmh", "km/h", kNoSign, "", true};
 inline constexpr VboxChannel kYawRate{
     "YawRate", "YawRate", "YawRate", "deg/s", SignConvention::kClockwisePositive, "", false};
 inline constexpr VboxChannel kXAccel{"X_Accel", "X_Accel", "X_Accel", "g", kNoSign, "", false};
