@@ -8,6 +8,7 @@ std::vector<Command> all_commands() {
       run_command(),
       info_command(),
       convert_command(),
+      simulate_command(),
   };
 }
 

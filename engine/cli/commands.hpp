@@ -9,5 +9,6 @@ Command operators_command();
 Command run_command();
 Command info_command();
 Command convert_command();
+Command simulate_command();
 
 }  // namespace mathchan::cli
