@@ -8,6 +8,9 @@ std::vector<Command> all_commands() {
       run_command(),
       info_command(),
       convert_command(),
+      measure_command(),
+      plot_command(),
+      report_command(),
   };
 }
 

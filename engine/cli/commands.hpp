@@ -9,5 +9,8 @@ Command operators_command();
 Command run_command();
 Command info_command();
 Command convert_command();
+Command measure_command();
+Command plot_command();
+Command report_command();
 
 }  // namespace mathchan::cli

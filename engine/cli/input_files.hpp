@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mathchan::cli {
+
+/// The log files named on a command line, in order and each once: a file is itself; a folder
+/// stands for the *.vbo and *.csv files directly in it (sorted by name); a pattern with * ? or
+/// [ is expanded (sorted). Throws UsageError naming the argument when a file does not exist, a
+/// folder holds no log or a pattern matches nothing.
+[[nodiscard]] std::vector<std::string> expand_inputs(const std::vector<std::string>& arguments);
+
+}  // namespace mathchan::cli

@@ -1,0 +1,45 @@
+#include "log_session.hpp"
+
+#include <fmt/format.h>
+
+#include "mathchan/log_io.hpp"
+
+namespace mathchan::cli {
+
+ChannelSet load_channel_set(const std::vector<std::string>& paths) {
+  ChannelSet set;
+  set.paths = paths;
+  if (!paths.empty()) set.files = load_channel_files(paths);
+  return set;
+}
+
+LogSession::LogSession(const Registry& registry, const std::string& path,
+                       const ChannelSet& channels)
+    : path_(path) {
+  for (const auto& file : channels.files) channel_paths_.push_back(file.path);
+  Dataset log = read_log(path);
+  graph_ = std::make_unique<Graph>(registry, std::move(log), channels.files);
+}
+
+ChannelPtr LogSession::channel(const std::string& name) { return graph_->channel(name); }
+
+Dataset& LogSession::dataset() {
+  if (!evaluated_) evaluated_ = std::make_unique<Dataset>(graph_->evaluate());
+  return *evaluated_;
+}
+
+ChannelPtr LogSession::condition(const std::string& expression) {
+  const std::string name = fmt::format("where_condition_{}", ++conditions_);
+  graph_->set_definition(name, expression);
+  return graph_->channel(name);
+}
+
+std::vector<ProvenanceEntry> LogSession::provenance() const {
+  std::vector<ProvenanceEntry> entries{{"log", path_, sha256_of_file(path_)}};
+  for (const auto& file : channel_paths_) {
+    entries.push_back({"channels", file, sha256_of_file(file)});
+  }
+  return entries;
+}
+
+}  // namespace mathchan::cli

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mathchan/channel.hpp"
+#include "mathchan/registry.hpp"
+#include "mathchan/report.hpp"
+
+namespace mathchan::cli {
+
+/// The Measure row of each channel over [from, to] seconds, computed by the registry's window
+/// statistics operator (the one implementation, shared with Lua and channel files).
+[[nodiscard]] std::vector<MeasureRow> measure_channels(const Registry& registry,
+                                                       const std::vector<ChannelPtr>& channels,
+                                                       double from, double to);
+
+/// `channel` with NaN wherever `mask` is not 1 (both on one time base, else GraphError).
+[[nodiscard]] ChannelPtr masked(const ChannelPtr& channel, const Channel& mask);
+
+/// The aligned table: one row per channel, columns start..duration, numbers right-aligned.
+[[nodiscard]] std::string measure_text(const std::vector<MeasureRow>& rows);
+/// CSV with a header row; `file` fills a leading column when not empty.
+[[nodiscard]] std::string measure_csv(const std::vector<MeasureRow>& rows, const std::string& file,
+                                      bool header);
+[[nodiscard]] nlohmann::json measure_json(const std::vector<MeasureRow>& rows);
+
+/// A number as the tables print it: up to 7 significant digits, "-" for NaN.
+[[nodiscard]] std::string format_number(double value);
+
+}  // namespace mathchan::cli

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace mathchan::cli {
+
+/// Worker threads for `--jobs N`: N itself, or the hardware concurrency when N is 0.
+[[nodiscard]] inline unsigned job_count(unsigned requested) {
+  if (requested > 0) return requested;
+  return std::max(1U, std::thread::hardware_concurrency());
+}
+
+/// Calls `work(i)` for i = 0..count-1 on up to `jobs` threads, each index once; the caller
+/// keeps results by index, so the order of the output never depends on the scheduling. An
+/// exception escaping `work` stops the rest from starting and is rethrown here (the one of
+/// the lowest index).
+inline void for_each_index(std::size_t count, unsigned jobs,
+                           const std::function<void(std::size_t)>& work) {
+  const auto threads = static_cast<std::size_t>(std::max(1U, jobs));
+  std::vector<std::exception_ptr> errors(count);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  auto worker = [&]() {
+    for (std::size_t i = next++; i < count && !failed; i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  if (threads == 1 || count <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < std::min(threads, count); ++t) pool.emplace_back(worker);
+    for (auto& thread : pool) thread.join();
+  }
+  for (auto& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+}
+
+}  // namespace mathchan::cli

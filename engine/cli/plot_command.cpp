@@ -1,0 +1,136 @@
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "commands.hpp"
+#include "log_session.hpp"
+#include "mathchan/error.hpp"
+#include "mathchan/plot.hpp"
+#include "mathchan/units.hpp"
+
+namespace mathchan::cli {
+
+namespace {
+
+struct PlotCommandOptions {
+  std::vector<std::string> positional;
+  std::vector<std::string> channel_files;
+  std::string x = "time";
+  bool track = false;
+  std::optional<double> from;
+  std::optional<double> to;
+  std::string title;
+  int width = 1280;
+  int height = 800;
+  std::string output;
+};
+
+// `channel` in the unit `unit`, or unchanged when it already is.
+ChannelPtr in_unit(const ChannelPtr& channel, const std::string& unit) {
+  const auto conversion = unit_conversion(channel->unit(), unit);
+  if (conversion.is_identity() && channel->unit() == unit) return channel;
+  std::vector<double> values;
+  for (double v : channel->values()) values.push_back(conversion.apply(v));
+  ChannelInfo info = channel->info();
+  info.unit = unit;
+  return Channel::create(std::move(info), channel->time_base(), std::move(values));
+}
+
+// Distance travelled, integrated from the speed over ground by the registry's integral.
+ChannelPtr distance_channel(const Registry& registry, LogSession& session) {
+  ChannelPtr speed;
+  try {
+    speed = session.channel("speed_mps");
+  } catch (const GraphError&) {
+    speed = in_unit(session.channel("velocity"), "m/s");
+  }
+  auto result = registry.call("integral", {in_unit(speed, "m/s")});
+  ChannelInfo info = result.channels.front()->info();
+  info.name = "distance";
+  info.unit = "m";
+  return result.channels.front()->with_info(std::move(info));
+}
+
+// Latitude and longitude in degrees, East positive: the reader's derived channels, or the VBOX
+// columns (minutes of arc, West positive).
+std::pair<ChannelPtr, ChannelPtr> track_channels(LogSession& session) {
+  try {
+    return {session.channel("latitude_deg"), session.channel("longitude_deg")};
+  } catch (const GraphError&) {
+  }
+  auto convert = [](const ChannelPtr& c, double scale) {
+    std::vector<double> values;
+    for (double v : c->values()) values.push_back(v * scale);
+    ChannelInfo info = c->info();
+    info.unit = "deg";
+    return Channel::create(std::move(info), c->time_base(), std::move(values));
+  };
+  const ChannelPtr lat = session.channel("lat");
+  const ChannelPtr lon = session.channel("long");
+  return {convert(lat, 1.0 / 60.0), convert(lon, -1.0 / 60.0)};
+}
+
+}  // namespace
+
+Command plot_command() {
+  return {
+      "plot", "Plot channels over time, distance or another channel, or the track map, to PNG/SVG",
+      [](CLI::App& app, Context& context) -> Action {
+        auto o = std::make_shared<PlotCommandOptions>();
+        app.add_option("LOG CHANNEL", o->positional,
+                       "The log, then the channels to plot (one panel per unit)")
+            ->required();
+        app.add_option("-c,--channels-file", o->channel_files,
+                       "Channel file whose definitions can be plotted (repeatable)")
+            ->type_name("FILE.ch");
+        app.add_option("--x", o->x, "Horizontal axis: time, distance or a channel", true)
+            ->type_name("time|distance|CHANNEL");
+        app.add_flag("--track", o->track, "Draw the track map from latitude and longitude");
+        app.add_option("--from", o->from, "First time shown, seconds")->type_name("T");
+        app.add_option("--to", o->to, "Last time shown, seconds")->type_name("T");
+        app.add_option("--title", o->title, "Title above the plot");
+        app.add_option("--width", o->width, "Width in pixels", true);
+        app.add_option("--height", o->height, "Height in pixels", true);
+        app.add_option("-o,--output", o->output, "Image to write (*.png or *.svg)")
+            ->required()
+            ->type_name("OUT.png|OUT.svg");
+        return [o, &context]() {
+          (void)plot_format_for(o->output);
+          const std::string log = o->positional.front();
+          const std::vector<std::string> names(o->positional.begin() + 1, o->positional.end());
+          if (names.empty() && !o->track) {
+            throw UsageError("name the channels to plot after the log, or use --track");
+          }
+          const ChannelSet channel_set = load_channel_set(o->channel_files);
+          LogSession session(context.registry, log, channel_set);
+          PlotOptions options;
+          options.title = o->title.empty() ? log : o->title;
+          options.width = o->width;
+          options.height = o->height;
+          options.from = o->from;
+          options.to = o->to;
+          options.inputs.push_back(log);
+          for (const auto& f : o->channel_files) options.inputs.push_back(f);
+          if (o->track) {
+            const auto [lat, lon] = track_channels(session);
+            plot_track(lat, lon, o->output, options);
+          } else {
+            std::vector<ChannelPtr> channels;
+            for (const auto& name : names) channels.push_back(session.channel(name));
+            if (o->x == "time") {
+              plot_time_series(channels, o->output, options);
+            } else {
+              const ChannelPtr x = o->x == "distance" ? distance_channel(context.registry, session)
+                                                      : session.channel(o->x);
+              plot_xy(x, channels, o->output, options);
+            }
+          }
+          if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o->output);
+          return 0;
+        };
+      }};
+}
+
+}  // namespace mathchan::cli

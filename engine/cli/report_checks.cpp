@@ -1,0 +1,94 @@
+#include "report_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "mathchan/error.hpp"
+#include "mathchan/log_io.hpp"
+#include "mathchan/script.hpp"
+#include "measure_table.hpp"
+#include "terminal.hpp"
+
+namespace mathchan::cli {
+
+namespace {
+
+std::string with_unit(double value, const std::string& unit) {
+  return unit.empty() ? format_number(value) : fmt::format("{} {}", format_number(value), unit);
+}
+
+}  // namespace
+
+ScriptOutcome run_checks(const Registry& registry, const std::string& script,
+                         const std::string& log, const std::vector<std::string>& set) {
+  ScriptOptions options;
+  options.logs = {log};
+  for (const auto& item : set) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw UsageError(fmt::format("--set '{}' is not KEY=VALUE; write e.g. --set radius=25", item));
+    }
+    options.set[item.substr(0, eq)] = item.substr(eq + 1);
+  }
+  options.open_log = [](const std::string& path) { return read_log(path); };
+  options.print = [](const std::string&) {};
+  const ScriptReport report = run_script(script, registry, options);
+  ScriptOutcome outcome;
+  outcome.passed = report.passed();
+  for (const auto& c : report.checks) {
+    ReportCheck check;
+    check.name = c.name;
+    check.passed = c.pass;
+    check.value = with_unit(c.value, c.unit);
+    check.limit = c.comparison.empty() ? "" : fmt::format("{} {}", c.comparison, with_unit(c.limit, c.unit));
+    check.detail = c.clause;
+    outcome.checks.push_back(std::move(check));
+  }
+  std::string values;
+  for (const auto& v : report.values) {
+    if (!values.empty()) values += ", ";
+    values += fmt::format("{} = {}", v.name, with_unit(v.value, v.unit));
+  }
+  outcome.key_values = values;
+  return outcome;
+}
+
+std::string summary_table(const std::vector<SummaryRow>& rows, bool colour) {
+  const bool verdicts = std::any_of(rows.begin(), rows.end(),
+                                    [](const SummaryRow& r) { return !r.verdict.empty(); });
+  std::vector<std::vector<std::string>> cells{{"file", "samples", "duration [s]"}};
+  if (verdicts) {
+    cells[0].push_back("verdict");
+    cells[0].push_back("key values");
+  }
+  for (const auto& r : rows) {
+    std::vector<std::string> line{r.file, std::to_string(r.samples), format_number(r.duration)};
+    if (verdicts) {
+      line.push_back(r.verdict);
+      line.push_back(r.key_values);
+    }
+    cells.push_back(std::move(line));
+  }
+  std::vector<std::size_t> widths(cells[0].size(), 0);
+  for (const auto& line : cells)
+    for (std::size_t c = 0; c < line.size(); ++c) widths[c] = std::max(widths[c], line[c].size());
+  std::string out;
+  for (std::size_t l = 0; l < cells.size(); ++l) {
+    const auto& line = cells[l];
+    std::string text;
+    for (std::size_t c = 0; c < line.size(); ++c) {
+      const std::string pad(widths[c] - line[c].size(), ' ');
+      std::string cell = line[c];
+      if (c == 3 && l > 0) cell = coloured_verdict(cell, cell == "PASS", colour);
+      if (c > 0) text += "  ";
+      text += (c == 1 || c == 2) ? pad + cell : cell + pad;
+    }
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out += text + '\n';
+  }
+  return out;
+}
+
+}  // namespace mathchan::cli

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "mathchan/registry.hpp"
+#include "mathchan/report.hpp"
+
+namespace mathchan::cli {
+
+/// What a test script said about one log, in the report's terms.
+struct ScriptOutcome {
+  std::vector<ReportCheck> checks;
+  bool passed = true;
+  std::string key_values;  ///< "R25-R5 = 0.55 m, ..." for the summary table
+};
+
+/// Runs `script` on `log` in the sandbox with `--set` values ("key=value"); ScriptError etc.
+/// propagate with their exit codes.
+[[nodiscard]] ScriptOutcome run_checks(const Registry& registry, const std::string& script,
+                                       const std::string& log, const std::vector<std::string>& set);
+
+/// One line of the summary printed after a batch.
+struct SummaryRow {
+  std::string file;
+  std::size_t samples = 0;
+  double duration = 0.0;
+  std::string verdict;  ///< "PASS", "FAIL" or "" without a script
+  std::string key_values;
+};
+
+/// The aligned summary table (file, samples, duration, verdict, key values); verdicts in colour
+/// when `colour`.
+[[nodiscard]] std::string summary_table(const std::vector<SummaryRow>& rows, bool colour);
+
+}  // namespace mathchan::cli

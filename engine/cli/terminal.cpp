@@ -1,0 +1,41 @@
+#include "terminal.hpp"
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+namespace mathchan::cli {
+
+bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
+bool stdout_is_terminal() { return isatty(STDOUT_FILENO) == 1; }
+
+std::string coloured_verdict(std::string_view text, bool passed, bool colour) {
+  if (!colour) return std::string(text);
+  return fmt::format("\x1b[{}m{}\x1b[0m", passed ? "32" : "31", text);
+}
+
+ProgressBar::ProgressBar(std::ostream& err, std::size_t total, bool enabled)
+    : err_(err), total_(total), enabled_(enabled && total > 1) {}
+
+ProgressBar::~ProgressBar() { finish(); }
+
+void ProgressBar::advance(std::string_view label) {
+  std::lock_guard lock(mutex_);
+  ++done_;
+  if (!enabled_ || finished_) return;
+  constexpr std::size_t kWidth = 30;
+  const std::size_t filled = total_ == 0 ? kWidth : kWidth * done_ / total_;
+  std::string name(label.substr(label.size() > 40 ? label.size() - 40 : 0));
+  err_ << fmt::format("\r\x1b[K[{}{}] {}/{} {}", std::string(filled, '#'),
+                      std::string(kWidth - filled, '.'), done_, total_, name)
+       << std::flush;
+}
+
+void ProgressBar::finish() {
+  std::lock_guard lock(mutex_);
+  if (!enabled_ || finished_) return;
+  finished_ = true;
+  err_ << "\r\x1b[K" << std::flush;
+}
+
+}  // namespace mathchan::cli

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstddef>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+namespace mathchan::cli {
+
+/// True when standard error is a terminal (progress bars and colour go there only then).
+[[nodiscard]] bool stderr_is_terminal();
+/// True when standard output is a terminal.
+[[nodiscard]] bool stdout_is_terminal();
+
+/// `text` in green (pass) or red (fail) when `colour` is on, else unchanged.
+[[nodiscard]] std::string coloured_verdict(std::string_view text, bool passed, bool colour);
+
+/// A one-line progress bar on a terminal, redrawn in place; does nothing when disabled.
+/// Safe to advance from several threads.
+class ProgressBar {
+ public:
+  ProgressBar(std::ostream& err, std::size_t total, bool enabled);
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+  ~ProgressBar();
+  /// Counts one more item done; `label` names it.
+  void advance(std::string_view label);
+  /// Clears the line.
+  void finish();
+
+ private:
+  std::ostream& err_;
+  std::size_t total_;
+  std::size_t done_ = 0;
+  bool enabled_;
+  bool finished_ = false;
+  std::mutex mutex_;
+};
+
+}  // namespace mathchan::cli
