@@ -5,7 +5,8 @@ include(GoogleTest)
 set(MATHCHAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder with data and reference")
 
 add_library(mathchan_test_support STATIC support/test_paths.cpp support/run_cli.cpp
-                                         support/image_check.cpp support/browser_check.cpp)
+                                         support/image_check.cpp support/browser_check.cpp
+                                         support/sim_logs.cpp)
 # The report is tested in a real headless browser (Debian's chromium), driven from node.
 find_program(MATHCHAN_NODE_PROGRAM node REQUIRED)
 find_program(MATHCHAN_CHROMIUM_PROGRAM chromium REQUIRED)
@@ -45,6 +46,10 @@ mathchan_test(radius_of_turn_test SOURCES channels/radius_of_turn_test.cpp)
 mathchan_test(atomic_file_test SOURCES unit/atomic_file_test.cpp)
 mathchan_test(plot_test SOURCES unit/plot_test.cpp)
 mathchan_test(report_test SOURCES unit/report_test.cpp)
+mathchan_test(measure_cli_test SOURCES cli/measure_cli_test.cpp)
+mathchan_test(plot_cli_test SOURCES cli/plot_cli_test.cpp)
+mathchan_test(report_cli_test SOURCES cli/report_cli_test.cpp)
+mathchan_test(batch_cli_test SOURCES cli/batch_cli_test.cpp)
 add_subdirectory(plugin_fixtures)
 mathchan_test(plugin_loader_test SOURCES unit/plugin_loader_test.cpp)
 add_dependencies(plugin_loader_test mathchan_signal_module mathchan_example_plugin

@@ -37,6 +37,10 @@ std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{}", v
 
 }  // namespace
 
+bool has_window_statistics(const Registry& registry) {
+  return registry.contains(kWindowStatistics);
+}
+
 std::vector<MeasureRow> measure_channels(const Registry& registry,
                                          const std::vector<ChannelPtr>& channels, double from,
                                          double to) {

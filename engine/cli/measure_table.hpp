@@ -17,6 +17,9 @@ namespace mathchan::cli {
                                                        const std::vector<ChannelPtr>& channels,
                                                        double from, double to);
 
+/// True when the registry has the window statistics operator measure_channels calls.
+[[nodiscard]] bool has_window_statistics(const Registry& registry);
+
 /// `channel` with NaN wherever `mask` is not 1 (both on one time base, else GraphError).
 [[nodiscard]] ChannelPtr masked(const ChannelPtr& channel, const Channel& mask);
 

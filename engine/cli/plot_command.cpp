@@ -85,14 +85,14 @@ Command plot_command() {
         app.add_option("-c,--channels-file", o->channel_files,
                        "Channel file whose definitions can be plotted (repeatable)")
             ->type_name("FILE.ch");
-        app.add_option("--x", o->x, "Horizontal axis: time, distance or a channel", true)
+        app.add_option("--x", o->x, "Horizontal axis: time, distance or a channel")->capture_default_str()
             ->type_name("time|distance|CHANNEL");
         app.add_flag("--track", o->track, "Draw the track map from latitude and longitude");
         app.add_option("--from", o->from, "First time shown, seconds")->type_name("T");
         app.add_option("--to", o->to, "Last time shown, seconds")->type_name("T");
         app.add_option("--title", o->title, "Title above the plot");
-        app.add_option("--width", o->width, "Width in pixels", true);
-        app.add_option("--height", o->height, "Height in pixels", true);
+        app.add_option("--width", o->width, "Width in pixels")->capture_default_str();
+        app.add_option("--height", o->height, "Height in pixels")->capture_default_str();
         app.add_option("-o,--output", o->output, "Image to write (*.png or *.svg)")
             ->required()
             ->type_name("OUT.png|OUT.svg");

@@ -68,7 +68,10 @@ LogResult process(const Context& context, const std::string& file, const Channel
   }
   r.section.window_from = window.from;
   r.section.window_to = window.to;
-  r.section.measure = measure_channels(context.registry, channels, window.from, window.to);
+  // Without the engine's operator the page computes the first table itself.
+  if (has_window_statistics(context.registry)) {
+    r.section.measure = measure_channels(context.registry, channels, window.from, window.to);
+  }
   r.provenance = r.session->provenance();
   if (!o.script.empty()) {
     r.outcome = run_checks(context.registry, o.script, file, o.set);

@@ -46,9 +46,9 @@ void add_window_options(CLI::App& app, WindowOptions& o) {
       ->delimiter(',')
       ->type_name("A,B,...");
   app.add_option("--tolerance", o.tolerance,
-                 "Steady: largest deviation from the window's mean, in each channel's unit",
-                 true);
-  app.add_option("--min-duration", o.min_duration, "Steady: shortest window, seconds", true);
+                 "Steady: largest deviation from the window's mean, in each channel's unit")
+      ->capture_default_str();
+  app.add_option("--min-duration", o.min_duration, "Steady: shortest window, seconds")->capture_default_str();
 }
 
 std::vector<ChannelPtr> selected_channels(LogSession& session,

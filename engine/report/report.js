@@ -223,8 +223,12 @@
       state.plots.forEach(function (p) { p.setSize({width: w, height: 220}); });
     });
 
-    showMeasure(state, log.measure, log.window[0], log.window[1], 'mathchan engine');
     state.ready = true;
+    if (log.measure.length) {
+      showMeasure(state, log.measure, log.window[0], log.window[1], 'mathchan engine');
+    } else {
+      recompute(state, log.window[0], log.window[1]);
+    }
     if (state.plots.length) {
       state.plots[0].setScale('x', {min: log.window[0], max: log.window[1]});
     }

@@ -1,0 +1,96 @@
+#include <filesystem>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.hpp"
+#include "support/sim_logs.hpp"
+#include "support/test_paths.hpp"
+
+using mathchan::test::run_cli;
+using ::testing::HasSubstr;
+
+namespace {
+
+// Eight simulated logs, speeds 26..47 km/h: the speed script (limit 40 km/h) passes the first
+// five and fails the last three.
+std::string make_folder(std::vector<std::string>& logs) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  std::filesystem::create_directory(dir + "/logs");
+  for (int i = 0; i < 8; ++i) {
+    logs.push_back(mathchan::test::write_steady_circle_log(
+        fmt::format("{}/logs/run{:02d}.vbo", dir, i + 1), 26.0 + 3.0 * i, 10.0 + i, 12.0));
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST(BatchCli, ReportOverAFolderMatchesRunningEachLogAlone) {
+  std::vector<std::string> logs;
+  const std::string dir = make_folder(logs);
+  const auto script = mathchan::test::write_speed_script(dir + "/speed.lua");
+  const auto r = run_cli({"report", dir + "/logs", "--script", script, "--jobs", "2", "-o",
+                          dir + "/all.html"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // some logs fail
+  // The summary lists every log once, in name order, as a report of that log alone does.
+  std::istringstream summary(r.out);
+  std::string line;
+  std::getline(summary, line);
+  EXPECT_THAT(line, HasSubstr("verdict"));
+  for (const auto& log : logs) {
+    ASSERT_TRUE(std::getline(summary, line));
+    EXPECT_THAT(line, HasSubstr(log));
+    const auto alone =
+        run_cli({"report", log, "--script", script, "-o", dir + "/alone.html"});
+    ASSERT_TRUE(alone.exit_code == 0 || alone.exit_code == 1) << alone.err;
+    EXPECT_THAT(line, HasSubstr(alone.exit_code == 0 ? "PASS" : "FAIL")) << line;
+    // The same row (verdict and key values) as the log's own summary.
+    std::istringstream own(alone.out);
+    std::string header;
+    std::string row;
+    std::getline(own, header);
+    std::getline(own, row);
+    auto tail = [](const std::string& text, const std::string& file) {
+      return text.substr(text.find(file) + file.size());
+    };
+    EXPECT_EQ(tail(line, log).substr(tail(line, log).find_first_not_of(' ')),
+              tail(row, log).substr(tail(row, log).find_first_not_of(' ')));
+  }
+  EXPECT_FALSE(std::getline(summary, line));
+  // No progress bar when stderr is not a terminal.
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("[#")));
+}
+
+TEST(BatchCli, MeasureOverAPatternGivesTheSameRowsAsOneByOne) {
+  std::vector<std::string> logs;
+  const std::string dir = make_folder(logs);
+  const auto all = run_cli({"measure", dir + "/logs/run*.vbo", "--channels", "velocity,YawRate",
+                            "--from", "3", "--json", "--jobs", "2"});
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto batch = nlohmann::json::parse(all.out).at("logs");
+  ASSERT_EQ(batch.size(), logs.size());
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    const auto one = run_cli({"measure", logs[i], "--channels", "velocity,YawRate", "--from", "3",
+                              "--json", "--jobs", "1"});
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    EXPECT_EQ(batch[i], nlohmann::json::parse(one.out).at("logs").at(0)) << logs[i];
+  }
+}
+
+TEST(BatchCli, AFolderWithoutLogsIsAUsageError) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  const auto r = run_cli({"measure", dir});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("holds no log"));
+}
+
+TEST(BatchCli, APatternMatchingNothingIsAUsageError) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  const auto r = run_cli({"report", dir + "/*.vbo", "-o", dir + "/r.html"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("matches no file"));
+}
