@@ -26,7 +26,8 @@ bool is_log_name(const fs::path& path) {
 std::vector<std::string> folder_logs(const std::string& folder) {
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(folder)) {
-    if (entry.is_regular_file() && is_log_name(entry.path())) files.push_back(entry.path().string());
+    if (entry.is_regular_file() && is_log_name(entry.path()))
+      files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -59,8 +60,7 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& arguments
       const auto logs = folder_logs(argument);
       if (logs.empty()) {
         throw UsageError(fmt::format(
-            "folder '{}' holds no log (*.vbo, *.csv); name the files or another folder",
-            argument));
+            "folder '{}' holds no log (*.vbo, *.csv); name the files or another folder", argument));
       }
       for (const auto& log : logs) add(log);
     } else if (fs::exists(argument, ec)) {
@@ -68,14 +68,15 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& arguments
     } else if (argument.find_first_of("*?[") != std::string::npos) {
       const auto matches = glob_matches(argument);
       if (matches.empty()) {
-        throw UsageError(fmt::format("pattern '{}' matches no file; check the folder and the "
-                                     "spelling, or quote it only when mathchan should expand it",
-                                     argument));
+        throw UsageError(
+            fmt::format("pattern '{}' matches no file; check the folder and the "
+                        "spelling, or quote it only when mathchan should expand it",
+                        argument));
       }
       for (const auto& match : matches) add(match);
     } else {
-      throw UsageError(
-          fmt::format("input '{}' does not exist; name a log file, a folder or a pattern", argument));
+      throw UsageError(fmt::format(
+          "input '{}' does not exist; name a log file, a folder or a pattern", argument));
     }
   }
   return files;

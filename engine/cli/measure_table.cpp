@@ -16,9 +16,10 @@ constexpr const char* kWindowStatistics = "window_stats";
 double value_of(const OperatorResult& result, const char* name) {
   const auto it = result.values.find(name);
   if (it == result.values.end()) {
-    throw OperatorError(fmt::format("operator '{}' returned no '{}'; the window statistics "
-                                    "operator and mathchan do not match",
-                                    kWindowStatistics, name));
+    throw OperatorError(
+        fmt::format("operator '{}' returned no '{}'; the window statistics "
+                    "operator and mathchan do not match",
+                    kWindowStatistics, name));
   }
   return it->second.value;
 }
@@ -43,11 +44,11 @@ bool has_window_statistics(const Registry& registry) {
 
 std::vector<MeasureRow> measure_channels(const Registry& registry,
                                          const std::vector<ChannelPtr>& channels, double from,
-                                         double to) {
+                                         double to, const ChannelPtr& mask) {
   std::vector<MeasureRow> rows;
   for (const auto& channel : channels) {
     const auto result =
-        registry.call(kWindowStatistics, {channel}, {{"from", from}, {"to", to}});
+        registry.call(kWindowStatistics, {channel, mask}, {{"start", from}, {"end", to}});
     MeasureRow row;
     row.channel = channel->name();
     row.unit = channel->unit();
@@ -57,25 +58,12 @@ std::vector<MeasureRow> measure_channels(const Registry& registry,
     row.maximum = value_of(result, "max");
     row.minimum = value_of(result, "min");
     row.average = value_of(result, "average");
-    row.sigma = value_of(result, "sigma");
+    row.sigma = value_of(result, "std");
     row.count = static_cast<std::size_t>(std::max(0.0, value_of(result, "count")));
     row.duration = value_of(result, "duration");
     rows.push_back(std::move(row));
   }
   return rows;
-}
-
-ChannelPtr masked(const ChannelPtr& channel, const Channel& mask) {
-  if (!channel->aligned_with(mask)) {
-    throw GraphError(fmt::format("channel '{}' is not on the time base of the condition; "
-                                 "resample it onto the condition's channels first",
-                                 channel->name()));
-  }
-  std::vector<double> values(channel->values().begin(), channel->values().end());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!(mask[i] == 1.0)) values[i] = std::nan("");
-  }
-  return Channel::create(channel->info(), channel->time_base(), std::move(values));
 }
 
 std::string format_number(double value) {
@@ -87,9 +75,9 @@ std::string format_number(double value) {
 }
 
 std::string measure_text(const std::vector<MeasureRow>& rows) {
-  const std::vector<std::string> header{"channel", "unit", "start",   "end",   "difference",
-                                        "max",     "min",  "average", "sigma", "count",
-                                        "duration [s]"};
+  const std::vector<std::string> header{"channel",    "unit",  "start",       "end",
+                                        "difference", "max",   "min",         "average",
+                                        "sigma",      "count", "duration [s]"};
   std::vector<std::vector<std::string>> cells{header};
   for (const auto& r : rows) {
     cells.push_back({r.channel, r.unit, format_number(r.start), format_number(r.end),
@@ -114,8 +102,7 @@ std::string measure_text(const std::vector<MeasureRow>& rows) {
   return out;
 }
 
-std::string measure_csv(const std::vector<MeasureRow>& rows, const std::string& file,
-                        bool header) {
+std::string measure_csv(const std::vector<MeasureRow>& rows, const std::string& file, bool header) {
   std::string out;
   if (header) {
     out += file.empty() ? "" : "file,";
@@ -126,8 +113,7 @@ std::string measure_csv(const std::vector<MeasureRow>& rows, const std::string& 
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.channel),
                        csv_field(r.unit), csv_number(r.start), csv_number(r.end),
                        csv_number(r.difference), csv_number(r.maximum), csv_number(r.minimum),
-                       csv_number(r.average), csv_number(r.sigma), r.count,
-                       csv_number(r.duration));
+                       csv_number(r.average), csv_number(r.sigma), r.count, csv_number(r.duration));
   }
   return out;
 }

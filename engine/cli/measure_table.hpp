@@ -11,17 +11,16 @@
 
 namespace mathchan::cli {
 
-/// The Measure row of each channel over [from, to] seconds, computed by the registry's window
-/// statistics operator (the one implementation, shared with Lua and channel files).
+/// The Measure row of each channel over [from, to] seconds, and only where `mask` is true when
+/// it is not null, computed by the registry's window statistics operator (the one
+/// implementation, shared with Lua and channel files).
 [[nodiscard]] std::vector<MeasureRow> measure_channels(const Registry& registry,
                                                        const std::vector<ChannelPtr>& channels,
-                                                       double from, double to);
+                                                       double from, double to,
+                                                       const ChannelPtr& mask = nullptr);
 
 /// True when the registry has the window statistics operator measure_channels calls.
 [[nodiscard]] bool has_window_statistics(const Registry& registry);
-
-/// `channel` with NaN wherever `mask` is not 1 (both on one time base, else GraphError).
-[[nodiscard]] ChannelPtr masked(const ChannelPtr& channel, const Channel& mask);
 
 /// The aligned table: one row per channel, columns start..duration, numbers right-aligned.
 [[nodiscard]] std::string measure_text(const std::vector<MeasureRow>& rows);

@@ -85,7 +85,8 @@ Command plot_command() {
         app.add_option("-c,--channels-file", o->channel_files,
                        "Channel file whose definitions can be plotted (repeatable)")
             ->type_name("FILE.ch");
-        app.add_option("--x", o->x, "Horizontal axis: time, distance or a channel")->capture_default_str()
+        app.add_option("--x", o->x, "Horizontal axis: time, distance or a channel")
+            ->capture_default_str()
             ->type_name("time|distance|CHANNEL");
         app.add_flag("--track", o->track, "Draw the track map from latitude and longitude");
         app.add_option("--from", o->from, "First time shown, seconds")->type_name("T");

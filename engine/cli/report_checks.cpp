@@ -28,7 +28,8 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
   for (const auto& item : set) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw UsageError(fmt::format("--set '{}' is not KEY=VALUE; write e.g. --set radius=25", item));
+      throw UsageError(
+          fmt::format("--set '{}' is not KEY=VALUE; write e.g. --set radius=25", item));
     }
     options.set[item.substr(0, eq)] = item.substr(eq + 1);
   }
@@ -42,7 +43,8 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
     check.name = c.name;
     check.passed = c.pass;
     check.value = with_unit(c.value, c.unit);
-    check.limit = c.comparison.empty() ? "" : fmt::format("{} {}", c.comparison, with_unit(c.limit, c.unit));
+    check.limit =
+        c.comparison.empty() ? "" : fmt::format("{} {}", c.comparison, with_unit(c.limit, c.unit));
     check.detail = c.clause;
     outcome.checks.push_back(std::move(check));
   }
@@ -56,8 +58,8 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
 }
 
 std::string summary_table(const std::vector<SummaryRow>& rows, bool colour) {
-  const bool verdicts = std::any_of(rows.begin(), rows.end(),
-                                    [](const SummaryRow& r) { return !r.verdict.empty(); });
+  const bool verdicts =
+      std::any_of(rows.begin(), rows.end(), [](const SummaryRow& r) { return !r.verdict.empty(); });
   std::vector<std::vector<std::string>> cells{{"file", "samples", "duration [s]"}};
   if (verdicts) {
     cells[0].push_back("verdict");

@@ -63,14 +63,12 @@ LogResult process(const Context& context, const std::string& file, const Channel
   std::vector<ChannelPtr> channels;
   for (const auto& name : r.section.plot_channels) channels.push_back(dataset.at(name));
   const SelectedWindow window = select_window(context.registry, *r.session, channels, o.window);
-  if (window.mask) {
-    for (auto& c : channels) c = masked(c, *window.mask);
-  }
   r.section.window_from = window.from;
   r.section.window_to = window.to;
   // Without the engine's operator the page computes the first table itself.
   if (has_window_statistics(context.registry)) {
-    r.section.measure = measure_channels(context.registry, channels, window.from, window.to);
+    r.section.measure =
+        measure_channels(context.registry, channels, window.from, window.to, window.mask);
   }
   r.provenance = r.session->provenance();
   if (!o.script.empty()) {
@@ -88,65 +86,66 @@ LogResult process(const Context& context, const std::string& file, const Channel
 }  // namespace
 
 Command report_command() {
-  return {
-      "report", "Write one self-contained interactive HTML report for one or more logs",
-      [](CLI::App& app, Context& context) -> Action {
-        auto o = std::make_shared<ReportOptions>();
-        app.add_option("LOG", o->logs, "Logs, folders or patterns")->required();
-        app.add_option("-c,--channels-file", o->channel_files,
-                       "Channel file whose definitions the report shows (repeatable)")
-            ->type_name("FILE.ch");
-        app.add_option("--script", o->script, "Lua test script whose checks the report shows")
-            ->type_name("S.lua");
-        app.add_option("--set", o->set, "Set a script parameter (repeatable)")
-            ->type_name("KEY=VALUE");
-        app.add_option("--channels", o->channels, "Channels to plot (default: the file's own)")
-            ->delimiter(',')
-            ->type_name("A,B,...");
-        add_window_options(app, o->window);
-        app.add_option("--title", o->title, "Title of the report");
-        app.add_option("--jobs", o->jobs, "Logs processed at once (default: every core)");
-        app.add_option("-o,--output", o->output, "Report to write")
-            ->required()
-            ->type_name("REPORT.html");
-        return [o, &context]() {
-          const auto files = expand_inputs(o->logs);
-          const ChannelSet channel_set = load_channel_set(o->channel_files);
-          std::vector<std::optional<LogResult>> results(files.size());
-          ProgressBar progress(context.err, files.size(), stderr_is_terminal() && !context.quiet);
-          for_each_index(files.size(), job_count(o->jobs), [&](std::size_t i) {
-            results[i] = process(context, files[i], channel_set, *o);
-            progress.advance(files[i]);
-          });
-          progress.finish();
+  return {"report", "Write one self-contained interactive HTML report for one or more logs",
+          [](CLI::App& app, Context& context) -> Action {
+            auto o = std::make_shared<ReportOptions>();
+            app.add_option("LOG", o->logs, "Logs, folders or patterns")->required();
+            app.add_option("-c,--channels-file", o->channel_files,
+                           "Channel file whose definitions the report shows (repeatable)")
+                ->type_name("FILE.ch");
+            app.add_option("--script", o->script, "Lua test script whose checks the report shows")
+                ->type_name("S.lua");
+            app.add_option("--set", o->set, "Set a script parameter (repeatable)")
+                ->type_name("KEY=VALUE");
+            app.add_option("--channels", o->channels, "Channels to plot (default: the file's own)")
+                ->delimiter(',')
+                ->type_name("A,B,...");
+            add_window_options(app, o->window);
+            app.add_option("--title", o->title, "Title of the report");
+            app.add_option("--jobs", o->jobs, "Logs processed at once (default: every core)");
+            app.add_option("-o,--output", o->output, "Report to write")
+                ->required()
+                ->type_name("REPORT.html");
+            return [o, &context]() {
+              const auto files = expand_inputs(o->logs);
+              const ChannelSet channel_set = load_channel_set(o->channel_files);
+              std::vector<std::optional<LogResult>> results(files.size());
+              ProgressBar progress(context.err, files.size(),
+                                   stderr_is_terminal() && !context.quiet);
+              for_each_index(files.size(), job_count(o->jobs), [&](std::size_t i) {
+                results[i] = process(context, files[i], channel_set, *o);
+                progress.advance(files[i]);
+              });
+              progress.finish();
 
-          ReportContent content;
-          content.title = !o->title.empty() ? o->title
-                          : files.size() == 1 ? fmt::format("mathchan report: {}", files[0])
-                                              : fmt::format("mathchan report: {} logs", files.size());
-          for (auto& r : results) {
-            content.logs.push_back(r->section);
-            for (auto& p : r->provenance) content.provenance.push_back(p);
-          }
-          if (!o->script.empty()) {
-            content.provenance.push_back({"script", o->script, sha256_of_file(o->script)});
-          }
-          write_report(content, o->output);
+              ReportContent content;
+              content.title = !o->title.empty() ? o->title
+                              : files.size() == 1
+                                  ? fmt::format("mathchan report: {}", files[0])
+                                  : fmt::format("mathchan report: {} logs", files.size());
+              for (auto& r : results) {
+                content.logs.push_back(r->section);
+                for (auto& p : r->provenance) content.provenance.push_back(p);
+              }
+              if (!o->script.empty()) {
+                content.provenance.push_back({"script", o->script, sha256_of_file(o->script)});
+              }
+              write_report(content, o->output);
 
-          std::vector<SummaryRow> summary;
-          bool all_passed = true;
-          for (const auto& r : results) {
-            summary.push_back({r->section.name, r->samples, r->duration, r->section.verdict,
-                               r->outcome.key_values});
-            all_passed = all_passed && (o->script.empty() || r->outcome.passed);
-          }
-          if (!context.quiet) {
-            context.out << summary_table(summary, stdout_is_terminal());
-            context.err << fmt::format("mathchan: wrote {}\n", o->output);
-          }
-          return all_passed ? 0 : static_cast<int>(ExitCode::kCheckFailed);
-        };
-      }};
+              std::vector<SummaryRow> summary;
+              bool all_passed = true;
+              for (const auto& r : results) {
+                summary.push_back({r->section.name, r->samples, r->duration, r->section.verdict,
+                                   r->outcome.key_values});
+                all_passed = all_passed && (o->script.empty() || r->outcome.passed);
+              }
+              if (!context.quiet) {
+                context.out << summary_table(summary, stdout_is_terminal());
+                context.err << fmt::format("mathchan: wrote {}\n", o->output);
+              }
+              return all_passed ? 0 : static_cast<int>(ExitCode::kCheckFailed);
+            };
+          }};
 }
 
 }  // namespace mathchan::cli

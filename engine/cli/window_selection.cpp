@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -13,7 +14,7 @@ namespace mathchan::cli {
 
 namespace {
 
-constexpr const char* kSteadyOperator = "steady_windows";
+constexpr const char* kSteadyOperator = "steady_state";
 
 // The longest run of samples where `mask` is 1, as [first time, last time].
 std::optional<std::pair<double, double>> longest_run(const Channel& mask) {
@@ -32,6 +33,12 @@ std::optional<std::pair<double, double>> longest_run(const Channel& mask) {
   return best;
 }
 
+std::string format_tolerance(const std::vector<double>& tolerance) {
+  std::string text;
+  for (double t : tolerance) text += (text.empty() ? "" : ",") + format_number(t);
+  return "+-" + text;
+}
+
 }  // namespace
 
 void add_window_options(CLI::App& app, WindowOptions& o) {
@@ -46,9 +53,12 @@ void add_window_options(CLI::App& app, WindowOptions& o) {
       ->delimiter(',')
       ->type_name("A,B,...");
   app.add_option("--tolerance", o.tolerance,
-                 "Steady: largest deviation from the window's mean, in each channel's unit")
+                 "Steady: half-width of the band each channel stays in, in its unit; one value "
+                 "for all or one per channel")
+      ->delimiter(',')
       ->capture_default_str();
-  app.add_option("--min-duration", o.min_duration, "Steady: shortest window, seconds")->capture_default_str();
+  app.add_option("--min-duration", o.min_duration, "Steady: shortest window, seconds")
+      ->capture_default_str();
 }
 
 std::vector<ChannelPtr> selected_channels(LogSession& session,
@@ -85,9 +95,10 @@ SelectedWindow select_window(const Registry& registry, LogSession& session,
     if (options.from) w.from = *options.from;
     if (options.to) w.to = *options.to;
     if (!(w.from < w.to)) {
-      throw UsageError(fmt::format("--from {} is not before --to {}; give a window that starts "
-                                   "before it ends",
-                                   format_number(w.from), format_number(w.to)));
+      throw UsageError(
+          fmt::format("--from {} is not before --to {}; give a window that starts "
+                      "before it ends",
+                      format_number(w.from), format_number(w.to)));
     }
   }
   if (!options.where.empty()) {
@@ -102,20 +113,35 @@ SelectedWindow select_window(const Registry& registry, LogSession& session,
     } else {
       for (const auto& name : options.steady_on) steady.push_back(session.channel(name));
     }
-    const auto result = registry.call(kSteadyOperator, steady,
-                                      {{"tolerance", options.tolerance},
-                                       {"min_duration", options.min_duration}});
+    if (steady.size() > 4) {
+      throw UsageError("--steady-on takes at most four channels");
+    }
+    if (options.tolerance.size() != 1 && options.tolerance.size() != steady.size()) {
+      throw UsageError(
+          fmt::format("--tolerance has {} values for {} --steady-on channels; give "
+                      "one for all or one per channel",
+                      options.tolerance.size(), steady.size()));
+    }
+    std::map<std::string, ParamValue, std::less<>> params{{"duration", options.min_duration}};
+    for (std::size_t i = 0; i < steady.size(); ++i) {
+      const double tolerance =
+          options.tolerance.size() == 1 ? options.tolerance[0] : options.tolerance[i];
+      params[fmt::format("tolerance_{}", static_cast<char>('a' + i))] = tolerance;
+    }
+    steady.resize(4);
+    const auto result = registry.call(kSteadyOperator, steady, params);
     if (result.channels.empty()) {
       throw OperatorError(fmt::format("operator '{}' returned no window mask", kSteadyOperator));
     }
     const auto run = longest_run(*result.channels.front());
     std::string names;
-    for (const auto& c : steady) names += (names.empty() ? "" : ", ") + c->name();
+    for (const auto& c : steady)
+      if (c) names += (names.empty() ? "" : ", ") + c->name();
     if (!run) {
       throw UsageError(fmt::format(
           "no steady window in '{}': {} never stayed within {} for {} s; raise --tolerance or "
           "lower --min-duration",
-          session.path(), names, format_number(options.tolerance),
+          session.path(), names, format_tolerance(options.tolerance),
           format_number(options.min_duration)));
     }
     w.kind = "steady";

@@ -19,7 +19,7 @@ struct WindowOptions {
   std::string where;
   bool steady = false;
   std::vector<std::string> steady_on;
-  double tolerance = 0.5;
+  std::vector<double> tolerance{1.0};
   double min_duration = 2.0;
 };
 
@@ -30,9 +30,9 @@ void add_window_options(CLI::App& app, WindowOptions& options);
 struct SelectedWindow {
   double from = 0.0;  ///< seconds
   double to = 0.0;
-  ChannelPtr mask;    ///< 1 where a --where condition holds; null otherwise
-  std::string kind;   ///< "log", "time", "where" or "steady"
-  std::string detail; ///< the condition, or what was steady
+  ChannelPtr mask;     ///< 1 where a --where condition holds; null otherwise
+  std::string kind;    ///< "log", "time", "where" or "steady"
+  std::string detail;  ///< the condition, or what was steady
 };
 
 /// The channels named (inputs or definitions; GraphError with the nearest names), or every
@@ -42,7 +42,8 @@ struct SelectedWindow {
 
 /// Resolves the options on one log: the whole log by default; --from/--to clamp it; --where
 /// adds a condition mask; --steady takes the longest window in which the --steady-on channels
-/// stay within --tolerance for at least --min-duration (the registry's steady-state operator).
+/// (up to four) stay within ±--tolerance for at least --min-duration (the registry's
+/// steady_state operator).
 /// Throws UsageError for an empty window or contradictory options.
 [[nodiscard]] SelectedWindow select_window(const Registry& registry, LogSession& session,
                                            const std::vector<ChannelPtr>& channels,

@@ -33,8 +33,8 @@ TEST(BatchCli, ReportOverAFolderMatchesRunningEachLogAlone) {
   std::vector<std::string> logs;
   const std::string dir = make_folder(logs);
   const auto script = mathchan::test::write_speed_script(dir + "/speed.lua");
-  const auto r = run_cli({"report", dir + "/logs", "--script", script, "--jobs", "2", "-o",
-                          dir + "/all.html"});
+  const auto r = run_cli(
+      {"report", dir + "/logs", "--script", script, "--jobs", "2", "-o", dir + "/all.html"});
   EXPECT_EQ(r.exit_code, 1) << r.err;  // some logs fail
   // The summary lists every log once, in name order, as a report of that log alone does.
   std::istringstream summary(r.out);
@@ -44,8 +44,7 @@ TEST(BatchCli, ReportOverAFolderMatchesRunningEachLogAlone) {
   for (const auto& log : logs) {
     ASSERT_TRUE(std::getline(summary, line));
     EXPECT_THAT(line, HasSubstr(log));
-    const auto alone =
-        run_cli({"report", log, "--script", script, "-o", dir + "/alone.html"});
+    const auto alone = run_cli({"report", log, "--script", script, "-o", dir + "/alone.html"});
     ASSERT_TRUE(alone.exit_code == 0 || alone.exit_code == 1) << alone.err;
     EXPECT_THAT(line, HasSubstr(alone.exit_code == 0 ? "PASS" : "FAIL")) << line;
     // The same row (verdict and key values) as the log's own summary.

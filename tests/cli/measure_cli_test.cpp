@@ -87,14 +87,13 @@ TEST(MeasureCli, RealLogWindowMatchesTheRawSamples) {
 
 TEST(MeasureCli, WhereConditionUsesOnlyTheMatchingSamples) {
   MATHCHAN_REQUIRE_SHARED(mathchan::test::shared_dir());
-  const auto r =
-      run_cli({"measure", real_log(), "--where", "velocity > 50", "--channels", "velocity", "--json"});
+  const auto r = run_cli(
+      {"measure", real_log(), "--where", "velocity > 50", "--channels", "velocity", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto dataset = mathchan::read_log(real_log());
   const auto& speed = *dataset.at("velocity");
-  expect_row(j.at("logs").at(0).at("channels").at(0),
-             direct(speed, -1e9, 1e9, &speed));
+  expect_row(j.at("logs").at(0).at("channels").at(0), direct(speed, -1e9, 1e9, &speed));
   EXPECT_EQ(j.at("logs").at(0).at("window").at("kind"), "where");
 }
 
@@ -121,9 +120,10 @@ TEST(MeasureCli, CsvHasOneHeaderAndOneRowPerChannel) {
   const auto log = mathchan::test::write_steady_circle_log(dir + "/circle.vbo", 30.0, 2.0);
   const auto r = run_cli({"measure", log, "--channels", "velocity,YawRate", "--csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, ::testing::StartsWith(
-                         "channel,unit,start,end,difference,max,min,average,sigma,count,duration_s\n"
-                         "velocity,km/h,"));
+  EXPECT_THAT(r.out,
+              ::testing::StartsWith(
+                  "channel,unit,start,end,difference,max,min,average,sigma,count,duration_s\n"
+                  "velocity,km/h,"));
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3);
 }
 

@@ -24,8 +24,8 @@ std::string real_log() {
 TEST(PlotCli, TimePlotOfARealLogIsANonBlankPng) {
   MATHCHAN_REQUIRE_SHARED(mathchan::test::shared_dir());
   const std::string out = mathchan::test::make_temp_dir() + "/speed.png";
-  const auto r = run_cli({"plot", real_log(), "velocity", "heading", "--from", "20", "--to", "80",
-                          "-o", out});
+  const auto r =
+      run_cli({"plot", real_log(), "velocity", "heading", "--from", "20", "--to", "80", "-o", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto facts = inspect_png(out);
   ASSERT_TRUE(facts.valid) << facts.error;
