@@ -9,6 +9,9 @@ std::vector<Command> all_commands() {
       info_command(),
       convert_command(),
       simulate_command(),
+      measure_command(),
+      plot_command(),
+      report_command(),
   };
 }
 

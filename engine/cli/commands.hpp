@@ -10,5 +10,8 @@ Command run_command();
 Command info_command();
 Command convert_command();
 Command simulate_command();
+Command measure_command();
+Command plot_command();
+Command report_command();
 
 }  // namespace mathchan::cli
