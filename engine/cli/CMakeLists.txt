@@ -15,6 +15,8 @@ add_executable(mathchan
   report_command.cpp
   terminal.cpp
   window_selection.cpp
+  eval_command.cpp
+  graph_command.cpp
 )
 target_link_libraries(mathchan PRIVATE mathchan::engine mathchan::signal mathchan::vehicle fmt::fmt CLI11::CLI11
                                        nlohmann_json::nlohmann_json mathchan_warnings)

@@ -12,6 +12,8 @@ std::vector<Command> all_commands() {
       measure_command(),
       plot_command(),
       report_command(),
+      eval_command(),
+      graph_command(),
   };
 }
 

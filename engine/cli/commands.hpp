@@ -13,5 +13,7 @@ Command simulate_command();
 Command measure_command();
 Command plot_command();
 Command report_command();
+Command graph_command();
+Command eval_command();
 
 }  // namespace mathchan::cli
