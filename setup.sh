@@ -45,8 +45,8 @@ cmake --build "$build_dir" -j "$jobs" >&2
 
 case "$mode" in
   demo)
-    echo "setup: built $build_dir/bin/mathchan; demo job:" >&2
-    "$build_dir/bin/mathchan" operators
+    echo "setup: built $build_dir/bin/mathchan; demo: UN R79 6.3.2 trailer circle on the bundled simulated log" >&2
+    "$build_dir/bin/mathchan" run scripts/ece_r79_trailer_circle.lua "$build_dir/examples/un_r79_trailer.vbo"
     ;;
   test)
     ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure

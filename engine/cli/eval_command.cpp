@@ -71,7 +71,8 @@ Command eval_command() {
             app.add_option("log", o->log, "Input log (.vbo, .csv)")->required()->type_name("LOG");
             app.add_option("-c,--channels", o->files, "Channel file (repeatable)")
                 ->required()
-                ->type_name("FILE.ch");
+                ->type_name("FILE.ch")
+                ->allow_extra_args(false);
             app.add_option("-o,--output", o->output,
                            "Write the log plus the derived channels (.vbo or .csv)")
                 ->type_name("OUT");

@@ -43,7 +43,8 @@ Command graph_command() {
             auto o = std::make_shared<Options>();
             app.add_option("-c,--channels", o->files, "Channel file (repeatable)")
                 ->required()
-                ->type_name("FILE.ch");
+                ->type_name("FILE.ch")
+                ->allow_extra_args(false);
             app.add_option("log", o->log, "Log whose channels are the inputs (optional)")
                 ->type_name("LOG");
             app.add_option("--const", o->constants, "Override a constant: name=value")
