@@ -66,6 +66,8 @@ mathchan_test(steady_state_test SOURCES plugins/steady_state_test.cpp LIBS mathc
 mathchan_test(window_stats_test SOURCES plugins/window_stats_test.cpp LIBS mathchan::signal)
 mathchan_test(simulated_log_test SOURCES plugins/simulated_log_test.cpp LIBS mathchan::signal)
 mathchan_test(cli_test SOURCES cli/cli_test.cpp)
+mathchan_test(graph_command_test SOURCES cli/graph_command_test.cpp)
+mathchan_test(eval_command_test SOURCES cli/eval_command_test.cpp)
 mathchan_test(plugin_cli_test SOURCES cli/plugin_cli_test.cpp)
 add_dependencies(plugin_cli_test mathchan_example_plugin ${MATHCHAN_TEST_PLUGIN_TARGETS})
 target_compile_definitions(plugin_cli_test PRIVATE

@@ -8,6 +8,8 @@ std::vector<Command> all_commands() {
       run_command(),
       info_command(),
       convert_command(),
+      eval_command(),
+      graph_command(),
   };
 }
 

@@ -9,5 +9,7 @@ Command operators_command();
 Command run_command();
 Command info_command();
 Command convert_command();
+Command graph_command();
+Command eval_command();
 
 }  // namespace mathchan::cli

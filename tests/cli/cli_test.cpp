@@ -45,7 +45,7 @@ TEST(Cli, UnknownOptionIsAUsageError) {
 }
 
 TEST(Cli, EverySubCommandHasHelp) {
-  for (const char* command : {"operators", "run", "info", "convert"}) {
+  for (const char* command : {"operators", "run", "info", "convert", "eval", "graph"}) {
     const auto r = run_cli({command, "--help"});
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_THAT(r.out, HasSubstr("Usage")) << command;

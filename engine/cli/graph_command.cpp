@@ -1,0 +1,93 @@
+#include <memory>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "commands.hpp"
+#include "mathchan/graph.hpp"
+#include "mathchan/log_io.hpp"
+
+namespace mathchan::cli {
+
+namespace {
+
+std::string_view kind_name(GraphNode::Kind kind) {
+  switch (kind) {
+    case GraphNode::Kind::kInput:
+      return "input";
+    case GraphNode::Kind::kChannel:
+      return "channel";
+    case GraphNode::Kind::kExpression:
+      return "expression";
+    case GraphNode::Kind::kConversion:
+      return "conversion";
+    case GraphNode::Kind::kOperator:
+      return "operator";
+  }
+  return "input";
+}
+
+}  // namespace
+
+Command graph_command() {
+  return {"graph", "Show the channel graph of channel files (--dot for Graphviz)",
+          [](CLI::App& app, Context& context) -> Action {
+            struct Options {
+              std::vector<std::string> files;
+              std::string log;
+              std::vector<std::string> constants;
+              bool dot = false;
+              bool json = false;
+            };
+            auto o = std::make_shared<Options>();
+            app.add_option("-c,--channels", o->files, "Channel file (repeatable)")
+                ->required()
+                ->type_name("FILE.ch");
+            app.add_option("log", o->log, "Log whose channels are the inputs (optional)")
+                ->type_name("LOG");
+            app.add_option("--const", o->constants, "Override a constant: name=value")
+                ->type_name("NAME=VALUE");
+            app.add_flag("--dot", o->dot, "Print the graph in Graphviz DOT");
+            app.add_flag("--json", o->json, "Print the nodes as JSON");
+            return [o, &context]() {
+              GraphOptions options;
+              for (const auto& text : o->constants) {
+                options.constants.insert(parse_constant_assignment(text));
+              }
+              options.unresolved_as_inputs = true;
+              const Graph graph(context.registry, Dataset{}, load_channel_files(o->files), options);
+              if (o->dot) {
+                context.out << graph.dot();
+                return 0;
+              }
+              const auto nodes = graph.nodes();
+              if (o->json) {
+                nlohmann::json list = nlohmann::json::array();
+                for (const auto& node : nodes) {
+                  list.push_back({{"id", node.id},
+                                  {"kind", kind_name(node.kind)},
+                                  {"label", node.label},
+                                  {"inputs", node.children},
+                                  {"where", node.where.str()}});
+                }
+                context.out << list.dump(2) << '\n';
+                return 0;
+              }
+              for (const auto& node : nodes) {
+                if (node.kind == GraphNode::Kind::kInput) continue;
+                std::string inputs;
+                for (const auto& child : node.children) {
+                  inputs += (inputs.empty() ? "" : ", ") + (child.empty() ? "-" : child);
+                }
+                context.out << node.id << "  (" << kind_name(node.kind) << ")  <- " << inputs;
+                if (node.kind != GraphNode::Kind::kChannel)
+                  context.out << "  [" << node.label << "]";
+                context.out << '\n';
+              }
+              return 0;
+            };
+          }};
+}
+
+}  // namespace mathchan::cli
