@@ -121,7 +121,7 @@ TEST(EvalCommand, RefusesToOverwriteTheInput) {
 
 TEST(GraphCommand, WithALogResolvesItsChannels) {
   const auto f = circle_file();
-  const auto r = run_cli({"graph", "-c", channel_file("racelogic_radius_of_turn.ch"), f.path});
+  const auto r = run_cli({"graph", f.path, "-c", channel_file("racelogic_radius_of_turn.ch")});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("radius_b  (channel)  <- velocity, YawRate"));
 }
