@@ -95,3 +95,8 @@ TEST(Units, ArcMinutesAndVoltsAsLogsWriteThem) {
   EXPECT_TRUE(units_compatible("volts", "W/A"));
   EXPECT_NEAR(unit_conversion("volts", "V").apply(1.25), 1.25, 1e-15);
 }
+
+TEST(Units, MilliVoltsAndMilliAmpsKeepTheirCase) {
+  EXPECT_NEAR(unit_conversion("mV", "V").apply(1500.0), 1.5, 1e-12);
+  EXPECT_NEAR(unit_conversion("mA", "A").apply(20.0), 0.02, 1e-12);
+}
