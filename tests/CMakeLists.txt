@@ -100,6 +100,6 @@ mathchan_test(vehicle_simulation_test SOURCES plugins/vehicle_simulation_test.cp
 if(MATHCHAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-mathchan_test(shipped_scripts_test SOURCES lua/shipped_scripts_test.cpp LIBS mathchan::signal)
+mathchan_test(shipped_scripts_cli_test SOURCES cli/shipped_scripts_cli_test.cpp)
 mathchan_test(simulate_cli_test SOURCES cli/simulate_cli_test.cpp)
 mathchan_test(simulated_log_round_trip_test SOURCES unit/simulated_log_round_trip_test.cpp)
