@@ -45,7 +45,10 @@ local steady = mathchan.apply("steady_state", {a = velocity, b = yaw}, {
 local v = velocity:convert("m/s"):values()
 local r = yaw:convert("rad/s"):values()
 local delta = log:channel("Steering_Angle"):convert("deg"):values()
-local slip = log:channel("Slip_Angle"):convert("rad"):values()
+-- Sideslip moved from the antenna to the CoG by the registry's sideslip_at_point.
+local slip = mathchan.apply("sideslip_at_point", {speed = velocity, yaw_rate = yaw,
+                                                  sideslip = log:channel("Slip_Angle")},
+                            {dx = p.cog_dx, dy = p.cog_dy}):values()
 local use = steady:values()
 
 -- Points (a_y, y) of the quasi-steady samples.
@@ -55,9 +58,7 @@ for i = 1, #v do
   if use[i] == 1 and math.abs(a) >= p.min_ay and math.abs(a) <= p.max_ay then
     ay[#ay + 1] = a
     steer[#steer + 1] = delta[i]
-    local vx = v[i] * math.cos(slip[i]) - r[i] * p.cog_dy
-    local vy = v[i] * math.sin(slip[i]) + r[i] * p.cog_dx
-    beta[#beta + 1] = math.deg(math.atan(vy, vx))
+    beta[#beta + 1] = slip[i]
     ackermann[#ackermann + 1] = math.deg(p.wheelbase * r[i] / v[i])  -- L/R in deg
   end
 end

@@ -44,12 +44,12 @@ local ay = log:channel("Y_Accel"):convert("m/s^2")
 local last = mathchan.window(steer.to - p.steady_window, steer.to)
 local steer_ss = steer:mean(last)
 local yaw_ss = yaw:mean(last)
--- Sideslip moved from the antenna to the CoG: v = (V cos b - r dy, V sin b + r dx).
-local beta_antenna = math.rad(sideslip:mean(last))
-local speed_ss = log:channel("velocity"):convert("m/s"):mean(last)
-local r_ss = math.rad(yaw:mean(last))
-local beta_ss = math.deg(math.atan(speed_ss * math.sin(beta_antenna) + r_ss * p.cog_dx,
-                                   speed_ss * math.cos(beta_antenna) - r_ss * p.cog_dy))
+-- Sideslip moved from the antenna to the CoG by the registry's sideslip_at_point (the rigid-body
+-- vector form), sample by sample.
+local beta_cog = mathchan.apply("sideslip_at_point", {speed = log:channel("velocity"),
+                                                      yaw_rate = yaw, sideslip = sideslip},
+                                {dx = p.cog_dx, dy = p.cog_dy})
+local beta_ss = beta_cog:mean(last)
 local ay_ss = ay:mean(last)
 
 -- First time after `after` where channel / reference rises through `level` (interpolated).
