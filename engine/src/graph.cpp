@@ -417,11 +417,27 @@ struct Graph::Impl {
       memo[id] = {cached.value, cached.serial};
       return memo[id];
     }
+    if (const Cached* twin = shared_value(id, node, key)) {
+      cached = *twin;
+      memo[id] = {cached.value, cached.serial};
+      return memo[id];
+    }
     ChannelPtr result = compute(node, children);
     ++evaluations;
     cached = Cached{key, result, next_serial++};
     memo[id] = {cached.value, cached.serial};
     return memo[id];
+  }
+
+  // A value another node already computed from the same operation on the same input values: an
+  // operator call, conversion or argument expression written in several channels is computed
+  // once. Channel nodes are not shared: each carries its own name and provenance.
+  const Cached* shared_value(const std::string& id, const Node& node, const std::string& key) {
+    if (node.kind == Kind::kChannel) return nullptr;
+    for (const auto& [other, entry] : cache) {
+      if (other != id && entry.value && entry.key == key) return &entry;
+    }
+    return nullptr;
   }
 
   ChannelPtr compute(const Node& node, const std::vector<ChannelPtr>& children) {

@@ -11,4 +11,4 @@ mathchan_plugin_group(vehicle SOURCES
   local_position.cpp
   circle_fit.cpp
 )
-target_link_libraries(mathchan_vehicle PUBLIC Eigen3::Eigen)
+target_link_libraries(mathchan_vehicle PUBLIC Eigen3::Eigen PRIVATE mathchan::signal)

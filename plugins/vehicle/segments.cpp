@@ -4,6 +4,8 @@
 #include <limits>
 #include <numbers>
 
+#include "signal/signal_kernels.hpp"
+
 namespace mathchan::vehicle {
 
 namespace {
@@ -41,32 +43,17 @@ ParamSpec max_gap_param() {
 }
 
 void unwrap(std::vector<double>& angle, Segment segment) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double offset = 0.0;
-  for (std::size_t i = segment.begin + 1; i < segment.end; ++i) {
-    const double raw_step = angle[i] + offset - angle[i - 1];
-    // A whole number of turns, so no rounding accumulates along the segment.
-    offset += std::round((wrap_pi(raw_step) - raw_step) / kTwoPi) * kTwoPi;
-    angle[i] += offset;
-  }
+  const std::vector<double> raw(angle.begin() + static_cast<std::ptrdiff_t>(segment.begin),
+                                angle.begin() + static_cast<std::ptrdiff_t>(segment.end));
+  signal::unwrap(raw, 2.0 * std::numbers::pi,
+                 std::span<double>(angle).subspan(segment.begin, segment.size()));
 }
 
 void gradient(std::span<const double> t, std::span<const double> f, Segment segment,
               std::vector<double>& out) {
-  const std::size_t b = segment.begin;
-  const std::size_t e = segment.end;
-  if (segment.size() < 2) {
-    for (std::size_t i = b; i < e; ++i) out[i] = kNaN;
-    return;
-  }
-  out[b] = (f[b + 1] - f[b]) / (t[b + 1] - t[b]);
-  out[e - 1] = (f[e - 1] - f[e - 2]) / (t[e - 1] - t[e - 2]);
-  for (std::size_t i = b + 1; i + 1 < e; ++i) {
-    const double hs = t[i] - t[i - 1];
-    const double hd = t[i + 1] - t[i];
-    out[i] = (hs * hs * f[i + 1] + (hd * hd - hs * hs) * f[i] - hd * hd * f[i - 1]) /
-             (hs * hd * (hs + hd));
-  }
+  signal::gradient(t.subspan(segment.begin, segment.size()),
+                   f.subspan(segment.begin, segment.size()),
+                   std::span<double>(out).subspan(segment.begin, segment.size()));
 }
 
 void windowed_slope(std::span<const double> t, std::span<const double> f, Segment segment,
@@ -95,13 +82,9 @@ void windowed_slope(std::span<const double> t, std::span<const double> f, Segmen
 
 void cumulative_trapezoid(std::span<const double> t, std::span<const double> f, Segment segment,
                           std::vector<double>& out) {
-  if (segment.size() == 0) return;
-  double sum = 0.0;
-  out[segment.begin] = 0.0;
-  for (std::size_t i = segment.begin + 1; i < segment.end; ++i) {
-    sum += (t[i] - t[i - 1]) * (f[i] + f[i - 1]) / 2.0;
-    out[i] = sum;
-  }
+  signal::cumulative_trapezoid(t.subspan(segment.begin, segment.size()),
+                               f.subspan(segment.begin, segment.size()), 0.0,
+                               std::span<double>(out).subspan(segment.begin, segment.size()));
 }
 
 void moving_average(std::span<const double> t, std::vector<double>& f, Segment segment,

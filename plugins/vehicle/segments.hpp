@@ -7,7 +7,8 @@
 #include "mathchan/registry.hpp"
 #include "mathchan/time_base.hpp"
 
-// Segment-aware numerics: nothing here reaches across an invalid sample or a time gap.
+// Segment-aware numerics: nothing here reaches across an invalid sample or a time gap. The
+// kernels themselves (unwrap, gradient, trapezoid) are the signal group's, on the segment.
 namespace mathchan::vehicle {
 
 /// A half-open run of sample indices [begin, end).
@@ -28,7 +29,7 @@ struct Segment {
 /// The `max_gap` parameter shared by the segment-aware operators.
 [[nodiscard]] ParamSpec max_gap_param();
 
-/// Folds every step of `angle` (radians) on the segment into (−π, π], in place.
+/// numpy.unwrap of `angle` (radians, period 2π) on the segment, in place.
 void unwrap(std::vector<double>& angle, Segment segment);
 
 /// numpy.gradient (second order inside, first order at the ends) of f over t on the segment,

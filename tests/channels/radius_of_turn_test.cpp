@@ -8,6 +8,7 @@
 #include "channels/circle_log.hpp"
 #include "mathchan/graph.hpp"
 #include "support/test_paths.hpp"
+#include "vehicle/register_vehicle.hpp"
 
 using mathchan::Channel;
 using mathchan::ChannelInfo;
@@ -101,4 +102,55 @@ TEST(RadiusOfTurnChannels, GraphHasOneNodePerOperatorCall) {
   EXPECT_THAT(
       ids, ::testing::IsSupersetOf({"radius_ref/radius_of_turn#1", "radius_poi/radius_at_point#1",
                                     "radius_poi/radius_at_point#1.sideslip"}));
+}
+
+namespace {
+
+Registry vehicle_registry() {
+  Registry registry;
+  mathchan::register_vehicle(registry);
+  return registry;
+}
+
+// The channel file with the real vehicle operators against the analytic circle: the distance
+// of the body point to the centre of the circle, computed from world positions.
+void expect_exact_radii(bool clockwise, double sideslip_deg, double dx, double dy) {
+  const Registry registry = vehicle_registry();
+  const auto circle = circle_log(clockwise, 40.0, 15.0, sideslip_deg, dx, dy, 1500);
+  GraphOptions options;
+  options.constants = {{"dx", dx}, {"dy", dy}};
+  Graph graph(registry, circle.log, mathchan::load_channel_files({channel_file()}), options);
+  const auto ref = graph.channel("radius_ref");
+  const auto poi = graph.channel("radius_poi");
+  const double sign = clockwise ? -1.0 : 1.0;  // ISO: + for a left (anticlockwise) turn
+  ASSERT_EQ(poi->size(), circle.truth.size());
+  for (std::size_t i = 0; i < poi->size(); ++i) {
+    ASSERT_NEAR((*ref)[i], sign * 40.0, 40.0 * 1e-12) << i;
+    ASSERT_NEAR((*poi)[i], sign * circle.truth[i], circle.truth[i] * 1e-9) << i;
+  }
+}
+
+}  // namespace
+
+TEST(RadiusOfTurnChannels, ExactAtAFrontCornerInAClockwiseTurn) {
+  expect_exact_radii(true, 2.5, 3.8, 1.2);
+}
+
+TEST(RadiusOfTurnChannels, ExactAtAFrontCornerInAnAnticlockwiseTurn) {
+  expect_exact_radii(false, -2.5, 3.8, 1.2);
+}
+
+TEST(RadiusOfTurnChannels, ExactAtARearCornerOnTheRightInBothDirections) {
+  expect_exact_radii(true, 4.0, -2.1, -0.9);
+  expect_exact_radii(false, -4.0, -2.1, -0.9);
+}
+
+TEST(RadiusOfTurnChannels, DefaultConstantsAreTheFileOnes) {
+  const Registry registry = vehicle_registry();
+  const auto circle = circle_log(false, 40.0, 15.0, 1.0, 3.8, 1.2, 200);
+  Graph graph(registry, circle.log, mathchan::load_channel_files({channel_file()}));
+  const auto poi = graph.channel("radius_poi");
+  for (std::size_t i = 0; i < poi->size(); ++i) {
+    ASSERT_NEAR((*poi)[i], circle.truth[i], circle.truth[i] * 1e-9) << i;
+  }
 }

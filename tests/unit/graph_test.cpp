@@ -173,6 +173,42 @@ TEST(Graph, ChangingAConstantRecomputesOnlyItsUsers) {
   EXPECT_EQ((*g.channel("d"))[0], 54.0);
 }
 
+TEST(Graph, ComputesAnOperatorCallSharedBySeveralChannelsOnce) {
+  Fixture f;
+  auto g = f.graph(
+      "channel turn = derivative(unwrap(heading))\n"
+      "channel turn2 = derivative(unwrap(heading)) * 2\n"
+      "channel other = derivative(unwrap(heading * 2))\n");
+  (void)g.evaluate();
+  // turn: unwrap, the argument expression "unwrap(heading)", derivative and the channel; turn2
+  // reuses all three and adds only itself (it would be 4 without sharing); other has its own
+  // "heading * 2", unwrap, argument expression, derivative and itself.
+  EXPECT_EQ(g.evaluations(), 4u + 1u + 5u);
+  EXPECT_NEAR((*g.channel("turn"))[10], 20.0, 1e-12);  // 2 deg per sample at 10 Hz
+  EXPECT_NEAR((*g.channel("turn2"))[10], 40.0, 1e-12);
+  EXPECT_NEAR((*g.channel("other"))[10], 40.0, 1e-12);
+  EXPECT_EQ(g.channel("turn")->name(), "turn");
+  EXPECT_EQ(g.channel("turn2")->name(), "turn2");
+}
+
+TEST(Graph, SharedCallsAreRecomputedWhenTheirInputChanges) {
+  Fixture f;
+  auto g = f.graph(
+      "channel a = scale(yaw, factor=2)\n"
+      "channel b = scale(yaw, factor=2) + 1\n"
+      "channel c = scale(yaw, factor=3)\n");
+  (void)g.evaluate();
+  EXPECT_EQ(g.evaluations(), 2u + 3u);  // two distinct calls, three channels
+  const auto& old = g.inputs().at("yaw");
+  g.set_input(
+      Channel::create(info("yaw", "deg/s"), old->time_base(), std::vector<double>(kSamples, 1.0)));
+  (void)g.evaluate();
+  EXPECT_EQ(g.evaluations(), 10u);
+  EXPECT_EQ((*g.channel("a"))[0], 2.0);
+  EXPECT_EQ((*g.channel("b"))[0], 3.0);
+  EXPECT_EQ((*g.channel("c"))[0], 3.0);
+}
+
 TEST(Graph, ConstOverridesReplaceFileConstants) {
   Fixture f;
   GraphOptions options;

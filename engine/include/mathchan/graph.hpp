@@ -48,7 +48,8 @@ struct GraphNode {
 /// The channel graph: the channels of a dataset plus the definitions of channel files, each
 /// expression channel and each operator call inside an expression its own node. Evaluation is
 /// lazy, in dependency order, and incremental: a node is recomputed only when its definition,
-/// constants or one of its inputs changed. Not thread-safe.
+/// constants or one of its inputs changed. An operator call, conversion or argument
+/// expression that several channels write identically is computed once. Not thread-safe.
 class MATHCHAN_API Graph {
  public:
   /// Compiles every definition. Throws ExpressionError (bad formula) or GraphError (unknown
