@@ -13,7 +13,9 @@
 --   sideslip_gradient = d(beta)/d(a_y), beta at the CoG                  deg/(m/s^2)
 --
 -- Inputs: one log with velocity, YawRate, Steering_Angle (deg, + left) and Slip_Angle (deg, ISO,
--- dual antenna; moved to the CoG with cog_dx, cog_dy). Either turn direction.
+-- dual antenna; moved to the CoG with cog_dx, cog_dy). Either turn direction. a_y = V r uses the
+-- gyro: give its calibration (gyro_bias, gyro_scale_error), else a 0.1 deg/s bias and a 0.5 %
+-- scale error move the gradients by about 1 % (in opposite senses for left and right turns).
 
 local p = mathchan.params{
   {name = "method", default = "constant_radius",
@@ -29,6 +31,10 @@ local p = mathchan.params{
   {name = "min_duration", default = 2, unit = "s", description = "steadiness duration"},
   {name = "cog_dx", default = 0, unit = "m", description = "CoG forward of the antenna"},
   {name = "cog_dy", default = 0, unit = "m", description = "CoG left of the antenna"},
+  {name = "gyro_bias", default = 0, unit = "deg/s",
+   description = "calibrated gyro bias: what YawRate reads at rest, in its own sign"},
+  {name = "gyro_scale_error", default = 0,
+   description = "calibrated scale error of the gyro (0.01 = 1 % too large)"},
 }
 
 if #mathchan.inputs ~= 1 then
@@ -38,6 +44,10 @@ local log = mathchan.open(1)
 
 local velocity = log:channel("velocity")
 local yaw = log:channel("YawRate")
+if p.gyro_bias ~= 0 or p.gyro_scale_error ~= 0 then
+  yaw = ((yaw - p.gyro_bias) / (1 + p.gyro_scale_error)):with{name = yaw.name, unit = yaw.unit,
+                                                                 convention = yaw.convention}
+end
 if yaw.convention == "clockwise" then yaw = -yaw end
 local steady = mathchan.apply("steady_state", {a = velocity, b = yaw}, {
   tolerance_a = p.speed_steadiness, tolerance_b = p.yaw_steadiness, duration = p.min_duration})

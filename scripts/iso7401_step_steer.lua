@@ -10,7 +10,8 @@
 --
 -- Inputs: one log with Steering_Angle (deg, + left), YawRate (deg/s), velocity, Slip_Angle (deg,
 -- ISO, dual antenna; moved to the CoG with cog_dx, cog_dy) and Y_Accel (g, + left). Either
--- steering direction works.
+-- steering direction works. The gyro's calibration (gyro_bias, gyro_scale_error) is removed from
+-- YawRate first (a 0.1 deg/s bias is 1 % of a 10 deg/s steady yaw rate).
 --
 -- Values: steering_wheel_angle_ss (deg), yaw_rate_ss (deg/s), sideslip_ss (deg),
 -- lateral_acceleration_ss (m/s^2), yaw_rate_response_time (s), yaw_rate_peak_time (s),
@@ -24,6 +25,10 @@ local p = mathchan.params{
   {name = "cog_dx", default = 0, unit = "m",
    description = "CoG forward of the antenna (the sideslip is moved there)"},
   {name = "cog_dy", default = 0, unit = "m", description = "CoG left of the antenna"},
+  {name = "gyro_bias", default = 0, unit = "deg/s",
+   description = "calibrated gyro bias: what YawRate reads at rest, in its own sign"},
+  {name = "gyro_scale_error", default = 0,
+   description = "calibrated scale error of the gyro (0.01 = 1 % too large)"},
   {name = "max_response_time", type = "number", unit = "s",
    description = "optional limit of the yaw-rate response time"},
   {name = "max_overshoot", type = "number", description = "optional limit of the overshoot"},
@@ -37,6 +42,10 @@ local log = mathchan.open(1)
 
 local steer = log:channel("Steering_Angle")
 local yaw = log:channel("YawRate")
+if p.gyro_bias ~= 0 or p.gyro_scale_error ~= 0 then
+  yaw = ((yaw - p.gyro_bias) / (1 + p.gyro_scale_error)):with{name = yaw.name, unit = yaw.unit,
+                                                                 convention = yaw.convention}
+end
 if yaw.convention == "clockwise" then yaw = -yaw end
 local sideslip = log:channel("Slip_Angle")
 local ay = log:channel("Y_Accel"):convert("m/s^2")

@@ -2,9 +2,11 @@
 // temporary folder, against the simulator's ground truth and the reference numbers.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -40,11 +42,12 @@ struct ScriptRun {
 
 // The `--json` document of `mathchan run` (docs/lua-api.md): every key, their types, and a
 // verdict that agrees with the checks and the exit code (0 pass, 1 a failed check).
-void expect_report_shape(const ScriptRun& run, const std::string& script, const std::string& log) {
+void expect_report_shape(const ScriptRun& run, const std::string& script,
+                         const std::vector<std::string>& logs) {
   const auto& j = run.json;
   ASSERT_TRUE(j.is_object());
   EXPECT_EQ(j.at("script"), script);
-  EXPECT_EQ(j.at("inputs"), nlohmann::json::array({log}));
+  EXPECT_EQ(j.at("inputs"), nlohmann::json(logs));
   EXPECT_TRUE(j.at("parameters").is_object());
   ASSERT_TRUE(j.at("values").is_object());
   for (const auto& [name, v] : j.at("values").items()) {
@@ -74,7 +77,14 @@ class ShippedScript : public ::testing::Test {
                 const std::vector<std::string>& set = {}) {
     const std::string log = dir_ + "/" + script + ".vbo";
     mathchan::write_log(sim.log, log);
-    std::vector<std::string> args{"run", script_path(script), log};
+    return run_logs(script, {log}, set);
+  }
+
+  // Runs the script on `logs` with `--json -` and checks the document's shape.
+  ScriptRun run_logs(const std::string& script, const std::vector<std::string>& logs,
+                     const std::vector<std::string>& set) {
+    std::vector<std::string> args{"run", script_path(script)};
+    args.insert(args.end(), logs.begin(), logs.end());
     for (const auto& s : set) {
       args.push_back("--set");
       args.push_back(s);
@@ -90,7 +100,7 @@ class ShippedScript : public ::testing::Test {
       return out;
     }
     out.json = nlohmann::json::parse(r.out);
-    expect_report_shape(out, script_path(script), log);
+    expect_report_shape(out, script_path(script), logs);
     return out;
   }
 
@@ -203,6 +213,61 @@ INSTANTIATE_TEST_SUITE_P(
                       R79Case{"edge_antenna", "right", 0.55},
                       R79Case{"edge_antenna", "right", 0.85}),
     r79_name);
+
+// Splits a written .vbo into two files at data row `split`: everything before the data, then the
+// rows before (first file) or from (second file) the split.
+std::pair<std::string, std::string> split_vbo(const std::string& path, std::size_t split) {
+  std::ifstream in(path);
+  std::string line, head;
+  while (std::getline(in, line)) {
+    head += line + "\n";
+    if (line == "[data]") break;
+  }
+  std::string first = head, second = head;
+  for (std::size_t row = 0; std::getline(in, line); ++row)
+    (row < split ? first : second) += line + "\n";
+  const std::string a = path + ".low.vbo", b = path + ".high.vbo";
+  std::ofstream(a) << first;
+  std::ofstream(b) << second;
+  return {a, b};
+}
+
+// One log per speed phase (the run cut in two at 35 s, in the middle of the speed change), given
+// high speed first: the script takes each phase from the log that has it.
+TEST_F(ShippedScript, EceR79TakesEachPhaseFromTheLogThatHasIt) {
+  const auto sim = mathchan::simulate("un_r79_trailer", SimParams{{"direction", "right"}});
+  const std::string log = dir_ + "/both.vbo";
+  mathchan::write_log(sim.log, log);
+  const auto [low, high] = split_vbo(log, 3500);
+  const auto r = run_logs("ece_r79_trailer_circle", {high, low}, {});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(r.value("R5"), sim.summary.at("R5").value, 0.05);
+  EXPECT_NEAR(r.value("R25"), sim.summary.at("R25").value, 0.05);
+  EXPECT_NEAR(r.value("delta_R"), sim.summary.at("R25_minus_R5").value, 0.05);
+}
+
+// A log that lacks what the chosen method needs is a script error (exit code 8) that names the
+// missing channel and what to give instead.
+TEST_F(ShippedScript, MissingChannelsAreNamed) {
+  const std::string log = dir_ + "/one_antenna.vbo";
+  mathchan::write_log(
+      mathchan::simulate("seed_paper", SimParams{{"optical", 0.0}, {"dual_antenna", 0.0}}).log,
+      log);
+  auto r = run_cli({"run", script_path("sideslip_one_antenna"), log});
+  EXPECT_EQ(r.exit_code, 8);
+  EXPECT_THAT(r.err, HasSubstr("scripts/sideslip_one_antenna.lua:"));
+  EXPECT_THAT(r.err, HasSubstr("has neither 'Slip_Angle' nor 'V_L' and 'V_Q' to compare with; "
+                               "name the reference channels with --set slip_channel= or "
+                               "v_long_channel=, v_lat_channel="));
+  r = run_cli({"run", script_path("ece_r79_trailer_circle"), log});
+  EXPECT_EQ(r.exit_code, 8);
+  EXPECT_THAT(r.err, HasSubstr("has no channel 'True_Head'; method trailer_imu needs a trailer "
+                               "GPS/IMU with dual antenna (velocity, heading, YawRate, True_Head, "
+                               "Slip_Angle)"));
+  r = run_cli({"run", script_path("ece_r79_trailer_circle"), log, "--set", "method=circle"});
+  EXPECT_EQ(r.exit_code, 8);
+  EXPECT_THAT(r.err, HasSubstr("method must be edge_antenna or trailer_imu, got 'circle'"));
+}
 
 class RadiusFrontCorner : public ShippedScript,
                           public ::testing::WithParamInterface<std::string> {};
@@ -330,6 +395,24 @@ TEST_F(ShippedScript, Iso7401MatchesTheReferenceStepSteer) {
   near("TB", "TB_s_deg");
 }
 
+// On a right step with the default sensor noise (0.1 deg/s gyro bias, 0.5 % scale error: both
+// make a clockwise rate larger) the steady yaw rate is 1.5 % too large; with the gyro's
+// calibration it is within 0.3 % of the simulator's truth.
+TEST_F(ShippedScript, Iso7401RemovesTheGyroCalibration) {
+  const auto sim =
+      mathchan::simulate("iso7401_step_steer", SimParams{{"direction", "right"}, {"seed", 2.0}});
+  const double truth = sim.summary.at("yaw_rate_ss").value;
+  ASSERT_LT(truth, 0.0);
+  const auto raw = run("iso7401_step_steer", sim);
+  EXPECT_LT(raw.value("yaw_rate_ss"), 1.01 * truth);
+  const auto r = run("iso7401_step_steer", sim, {"gyro_bias=0.1", "gyro_scale_error=0.005"});
+  EXPECT_NEAR(r.value("yaw_rate_ss"), truth, 0.003 * std::abs(truth));
+  std::cout << fmt::format(
+      "[ measured ] ISO 7401 noisy log: yaw_rate_ss {:+.3f} % raw, {:+.3f} % calibrated\n",
+      100.0 * (raw.value("yaw_rate_ss") - truth) / truth,
+      100.0 * (r.value("yaw_rate_ss") - truth) / truth);
+}
+
 // With limits set, a response slower than the limit fails the check (exit code 1).
 TEST_F(ShippedScript, Iso7401LimitFailsTheCheck) {
   const auto sim = mathchan::simulate("iso7401_step_steer", SimParams{});
@@ -345,24 +428,38 @@ TEST_F(ShippedScript, Iso7401LimitFailsTheCheck) {
 
 class Iso4138 : public ShippedScript, public ::testing::WithParamInterface<std::string> {};
 
-// ISO 4138 on a simulated constant-radius run (default sensor noise, antenna 0.5 m behind the
-// CoG) against the single-track model's closed-form gradients in the simulator's summary.
+// ISO 4138 on a simulated constant-radius run (default sensor noise: 0.1 deg/s gyro bias, 0.5 %
+// scale error; antenna 0.5 m behind the CoG) against the single-track model's closed-form
+// gradients in the simulator's summary: within 2 %; the steering gradients within 0.5 % when the
+// script is given the gyro's calibration.
 TEST_P(Iso4138, GradientsMatchTheSimulatorTruth) {
   const auto sim =
       mathchan::simulate("iso4138_constant_radius", SimParams{{"direction", GetParam()},
                                                               {"dual_antenna", 1.0},
                                                               {"antenna_x", -0.5},
                                                               {"antenna_y", 0.0}});
-  const auto r = run("iso4138_steady_state", sim, {"cog_dx=0.5"});
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name :
-       {"steering_wheel_angle_gradient", "understeer_gradient", "sideslip_gradient"}) {
-    const double truth = sim.summary.at(name).value;
-    EXPECT_NEAR(r.value(name), truth, 0.02 * std::abs(truth))
-        << name << " [" << sim.summary.at(name).unit << "]";
-    std::cout << fmt::format("[ measured ] ISO 4138 {} {}: {:.5g} vs {:.5g} ({:+.2f} %)\n",
-                             GetParam(), name, r.value(name), truth,
-                             100.0 * (r.value(name) - truth) / std::abs(truth));
+  for (const bool calibrated : {false, true}) {
+    std::vector<std::string> set{"cog_dx=0.5"};
+    if (calibrated) {
+      set.push_back("gyro_bias=0.1");
+      set.push_back("gyro_scale_error=0.005");
+    }
+    const auto r = run("iso4138_steady_state", sim, set);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    for (const char* name :
+         {"steering_wheel_angle_gradient", "understeer_gradient", "sideslip_gradient"}) {
+      const double truth = sim.summary.at(name).value;
+      // The sideslip gradient is limited by the GPS heading noise (0.3 deg per sample at
+      // 20 km/h), about 1 % (one sigma) over the run's points.
+      const bool steering = std::string(name) != "sideslip_gradient";
+      const double tolerance = calibrated && steering ? 0.005 : 0.02;
+      EXPECT_NEAR(r.value(name), truth, tolerance * std::abs(truth))
+          << name << " [" << sim.summary.at(name).unit << "] calibrated " << calibrated;
+      std::cout << fmt::format("[ measured ] ISO 4138 {} {}{}: {:.5g} vs {:.5g} ({:+.2f} %)\n",
+                               GetParam(), name, calibrated ? " (calibrated gyro)" : "",
+                               r.value(name), truth,
+                               100.0 * (r.value(name) - truth) / std::abs(truth));
+    }
   }
 }
 
