@@ -496,3 +496,20 @@ TEST(ToIdentifier, MapsOddNamesToExpressionIdentifiers) {
   EXPECT_EQ(mathchan::to_identifier(""), "channel");
   EXPECT_EQ(mathchan::to_identifier("  a  b  "), "a_b");
 }
+
+TEST(VboReader, OpticalLateralVelocityAndSteeringAngleArePositiveLeft) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  const std::string path = dir + "/optical.vbo";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "[header]\r\nsatellites\r\ntime\r\nV_L\r\nV_Q\r\nSteering_Angle\r\n\r\n[channel units]"
+           "\r\nkm/h\r\nkm/h\r\ndeg\r\n\r\n[column names]\r\nsats time V_L V_Q Steering_Angle\r\n"
+           "\r\n[data]\r\n008 120000.00 +40.0 +1.5 -12.0\r\n008 120000.10 +40.0 +1.6 -12.5\r\n";
+  }
+  const Dataset d = read_log(path);
+  EXPECT_EQ(d.at("V_Q")->convention(), SignConvention::kIso8855);
+  EXPECT_EQ(d.at("Steering_Angle")->convention(), SignConvention::kIso8855);
+  EXPECT_EQ(d.at("V_L")->convention(), SignConvention::kNone);
+  EXPECT_DOUBLE_EQ(d.at("V_Q")->values()[1], 1.6);
+  std::filesystem::remove_all(dir);
+}

@@ -173,6 +173,29 @@ TEST(UnR79Trailer, CornerRadiusFollowsFromTheTrailerAntennaAndImu) {
   }
 }
 
+TEST(SteadyCircle, AStepIntoTheCircleIsAUsageError) {
+  for (const char* scenario : {"steady_circle", "app_note", "seed_paper"}) {
+    try {
+      (void)simulate(scenario, {{"ramp_time", 0.0}});
+      ADD_FAILURE() << scenario << ": no error";
+    } catch (const mathchan::UsageError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("parameter 'ramp_time' of scenario '" +
+                                      std::string(scenario) + "' must be at least 0.2 s, got 0"));
+    }
+  }
+}
+
+TEST(SteadyCircle, TheShortestRampGivesAPlausibleYawRate) {
+  const auto r = simulate("steady_circle", exact({{"ramp_time", 0.2}}));
+  const auto yaw = values(r.log, "YawRate");
+  double largest = 0.0;
+  for (double v : yaw) largest = std::max(largest, std::abs(v));
+  // 40 km/h on 40 m: 15.9 deg/s steady; the sideslip settling in 0.2 s adds a few deg/s.
+  const double steady = 40.0 / 3.6 / 40.0 * kDeg;
+  EXPECT_GT(largest, steady * 0.99);
+  EXPECT_LT(largest, steady * 1.5);
+}
+
 TEST(UnR79Trailer, ImpossibleGrowthIsAUsageError) {
   try {
     (void)simulate("un_r79_trailer", {{"growth", 40.0}});

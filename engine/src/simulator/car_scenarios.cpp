@@ -45,6 +45,28 @@ std::function<double(double)> constant(double value) {
   return [value](double) { return value; };
 }
 
+// Shortest curvature ramp: the steady sideslip follows the curvature, so a step would make the
+// body's yaw rate an impulse no car can produce (thousands of deg/s in one sample).
+constexpr double kMinRampTime = 0.2;  // s
+
+/// The run at constant `speed` (m/s) into a circle of `curvature` (1/m) from the scenario's
+/// `straight_time`, `ramp_time` and `duration`, checked; puts "circle_start" into `summary`.
+CircleRun circle_run(const ScenarioParams& p, double speed, double curvature,
+                     std::map<std::string, ScalarValue>& summary) {
+  CircleRun run{constant(speed), curvature, p.non_negative("straight_time"),
+                p.non_negative("ramp_time"), p.positive("duration")};
+  if (run.ramp_time < kMinRampTime) {
+    throw UsageError(fmt::format(
+        "parameter 'ramp_time' of scenario '{}' must be at least {} s, got {}: a step into the "
+        "circle would make the yaw rate an impulse; give a short ramp such as {}",
+        p.scenario(), kMinRampTime, run.ramp_time, kMinRampTime));
+  }
+  require_less(p, run.straight_time + run.ramp_time, run.duration,
+               "'straight_time' + 'ramp_time' must be shorter than 'duration'");
+  summary["circle_start"] = scalar(run.straight_time + run.ramp_time, "s");
+  return run;
+}
+
 void add_steady_summary(std::map<std::string, ScalarValue>& summary, const SingleTrack& vehicle,
                         const Rig& rig, double speed, double curvature) {
   const double beta = vehicle.steady_sideslip(speed, curvature);
@@ -66,13 +88,8 @@ SimulationResult run_steady_circle(const ScenarioParams& p) {
   const SingleTrack vehicle = vehicle_from(p);
   const Rig rig = car_rig_from(p);
   const double speed = p.positive("speed") * kKmh;
-  CircleRun run{constant(speed), p.turn_sign() / p.positive("radius"),
-                p.non_negative("straight_time"), p.non_negative("ramp_time"),
-                p.positive("duration")};
-  require_less(p, run.straight_time + run.ramp_time, run.duration,
-               "'straight_time' + 'ramp_time' must be shorter than 'duration'");
   std::map<std::string, ScalarValue> summary;
-  summary["circle_start"] = scalar(run.straight_time + run.ramp_time, "s");
+  const CircleRun run = circle_run(p, speed, p.turn_sign() / p.positive("radius"), summary);
   add_steady_summary(summary, vehicle, rig, speed, run.curvature);
   return record(p, circle_motion(vehicle, run), rig, vehicle.steering_ratio, run.duration,
                 std::move(summary));
@@ -85,7 +102,7 @@ std::vector<ParamSpec> steady_circle_params() {
       text_param("direction", "left", "'left' (anticlockwise) or 'right' (clockwise)"),
       number_param("straight_time", "s", 2.0, "straight running before the turn-in"),
       number_param("ramp_time", "s", 3.0,
-                   "curvature ramp from straight to the circle (0 = a step)"),
+                   "curvature ramp from straight to the circle (at least 0.2 s)"),
       number_param("duration", "s", 30.0, "length of the log"),
   };
   append(params, vehicle_params(SingleTrack{}));
@@ -104,12 +121,8 @@ SimulationResult run_app_note(const ScenarioParams& p) {
   const double radius = p.turn_sign() * p.positive("radius");
   const SteadyTurn turn =
       steady_turn_for_point(vehicle, antenna, p.positive("speed") * kKmh, radius);
-  CircleRun run{constant(turn.speed), turn.curvature, p.non_negative("straight_time"),
-                p.non_negative("ramp_time"), p.positive("duration")};
-  require_less(p, run.straight_time + run.ramp_time, run.duration,
-               "'straight_time' + 'ramp_time' must be shorter than 'duration'");
   std::map<std::string, ScalarValue> summary;
-  summary["circle_start"] = scalar(run.straight_time + run.ramp_time, "s");
+  const CircleRun run = circle_run(p, turn.speed, turn.curvature, summary);
   summary["poi_distance"] = scalar(offset.norm(), "m");
   add_steady_summary(summary, vehicle, rig, turn.speed, turn.curvature);
   return record(p, circle_motion(vehicle, run), rig, vehicle.steering_ratio, run.duration,
@@ -122,7 +135,8 @@ std::vector<ParamSpec> app_note_params() {
       number_param("speed", "km/h", 18.7, "constant speed of the reference antenna"),
       text_param("direction", "right", "'right' (clockwise, as in the app note) or 'left'"),
       number_param("straight_time", "s", 3.0, "straight running before the turn-in"),
-      number_param("ramp_time", "s", 3.0, "curvature ramp from straight to the circle"),
+      number_param("ramp_time", "s", 3.0,
+                   "curvature ramp from straight to the circle (at least 0.2 s)"),
       number_param("duration", "s", 60.0, "length of the log"),
       number_param("poi_dx", "m", 3.79, "point of interest, forward of the reference antenna"),
       number_param("poi_dy", "m", 1.25, "point of interest, left of the reference antenna"),
@@ -150,13 +164,8 @@ SimulationResult run_seed_paper(const ScenarioParams& p) {
   const SingleTrack vehicle = vehicle_from(p);
   const Rig rig = car_rig_from(p);
   const double speed = p.positive("speed") * kKmh;
-  CircleRun run{constant(speed), p.turn_sign() / p.positive("radius"),
-                p.non_negative("straight_time"), p.non_negative("ramp_time"),
-                p.positive("duration")};
-  require_less(p, run.straight_time + run.ramp_time, run.duration,
-               "'straight_time' + 'ramp_time' must be shorter than 'duration'");
   std::map<std::string, ScalarValue> summary;
-  summary["circle_start"] = scalar(run.straight_time + run.ramp_time, "s");
+  const CircleRun run = circle_run(p, speed, p.turn_sign() / p.positive("radius"), summary);
   add_steady_summary(summary, vehicle, rig, speed, run.curvature);
   if (!rig.optical.empty()) {
     const double kappa = run.curvature;
@@ -177,7 +186,8 @@ std::vector<ParamSpec> seed_paper_params() {
       number_param("speed", "km/h", 50.0, "constant speed of the CoG"),
       text_param("direction", "left", "'left' (as in the paper) or 'right'"),
       number_param("straight_time", "s", 10.0, "straight running before the turn-in"),
-      number_param("ramp_time", "s", 3.0, "curvature ramp from straight to the circle"),
+      number_param("ramp_time", "s", 3.0,
+                   "curvature ramp from straight to the circle (at least 0.2 s)"),
       number_param("duration", "s", 45.0, "length of the log"),
   };
   append(params, vehicle_params(seed_paper_car()));

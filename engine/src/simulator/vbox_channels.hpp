@@ -42,10 +42,16 @@ inline constexpr VboxChannel kTrueHead{
 inline constexpr VboxChannel kSlipAngle{
     "Slip_Angle", "Slip_Angle", "Slip_Angle", "deg", SignConvention::kIso8855, "", false};
 inline constexpr VboxChannel kOpticalLongitudinal{"V_L", "V_L", "V_L", "km/h", kNoSign, "", false};
-inline constexpr VboxChannel kOpticalLateral{"V_Q", "V_Q", "V_Q", "km/h", kNoSign, "", false};
+inline constexpr VboxChannel kOpticalLateral{"V_Q", "V_Q", "V_Q", "km/h", SignConvention::kIso8855,
+                                             "",    false};
 inline constexpr VboxChannel kValidationVelocity{
     "Velocity_POI", "Velocity_POI", "Velocity_POI", "km/h", kNoSign, "", false};
-inline constexpr VboxChannel kSteeringAngle{
-    "Steering_Angle", "Steering_Angle", "Steering_Angle", "deg", kNoSign, "", false};
+inline constexpr VboxChannel kSteeringAngle{"Steering_Angle",
+                                            "Steering_Angle",
+                                            "Steering_Angle",
+                                            "deg",
+                                            SignConvention::kIso8855,
+                                            "",
+                                            false};
 
 }  // namespace mathchan::sim
