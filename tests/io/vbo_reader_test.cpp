@@ -497,7 +497,7 @@ TEST(ToIdentifier, MapsOddNamesToExpressionIdentifiers) {
   EXPECT_EQ(mathchan::to_identifier("  a  b  "), "a_b");
 }
 
-TEST(VboReader, OpticalLateralVelocityAndSteeringAngleArePositiveLeft) {
+TEST(VboReader, OpticalLateralVelocityIsPositiveLeftAndCanSteeringHasNoConvention) {
   const std::string dir = mathchan::test::make_temp_dir();
   const std::string path = dir + "/optical.vbo";
   {
@@ -508,7 +508,7 @@ TEST(VboReader, OpticalLateralVelocityAndSteeringAngleArePositiveLeft) {
   }
   const Dataset d = read_log(path);
   EXPECT_EQ(d.at("V_Q")->convention(), SignConvention::kIso8855);
-  EXPECT_EQ(d.at("Steering_Angle")->convention(), SignConvention::kIso8855);
+  EXPECT_EQ(d.at("Steering_Angle")->convention(), SignConvention::kNone);
   EXPECT_EQ(d.at("V_L")->convention(), SignConvention::kNone);
   EXPECT_DOUBLE_EQ(d.at("V_Q")->values()[1], 1.6);
   std::filesystem::remove_all(dir);

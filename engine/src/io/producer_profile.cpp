@@ -32,7 +32,6 @@ constexpr Rule kRules[] = {
     {"vbox", "y_accel|latacc|lat accel( g)?|lat acc calc( g)?|_latacc", "g", kIso},
     {"vbox", "slip_angle|slip angle", "deg", kIso},
     {"vbox", "v_q|vel_q|velocity_q", "km/h", kIso},
-    {"vbox", "steering_angle|steer_angle|steering angle|steering wheel angle", "deg", kIso},
     {"vbox", "x_accel|z_accel|longacc|long accel( g)?|long acc calc( g)?", "g", kNone},
     {"vbox", "pitchrate|rollrate|pitch_rate|roll_rate", "deg/s", kNone},
     {"racebox", "heading", "deg", kCompass},

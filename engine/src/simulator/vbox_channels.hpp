@@ -46,12 +46,7 @@ inline constexpr VboxChannel kOpticalLateral{"V_Q", "V_Q", "V_Q", "km/h", SignCo
                                              "",    false};
 inline constexpr VboxChannel kValidationVelocity{
     "Velocity_POI", "Velocity_POI", "Velocity_POI", "km/h", kNoSign, "", false};
-inline constexpr VboxChannel kSteeringAngle{"Steering_Angle",
-                                            "Steering_Angle",
-                                            "Steering_Angle",
-                                            "deg",
-                                            SignConvention::kIso8855,
-                                            "",
-                                            false};
+inline constexpr VboxChannel kSteeringAngle{
+    "Steering_Angle", "Steering_Angle", "Steering_Angle", "deg", kNoSign, "", false};
 
 }  // namespace mathchan::sim
