@@ -50,6 +50,7 @@ mathchan_test(measure_cli_test SOURCES cli/measure_cli_test.cpp)
 mathchan_test(plot_cli_test SOURCES cli/plot_cli_test.cpp)
 mathchan_test(report_cli_test SOURCES cli/report_cli_test.cpp)
 mathchan_test(batch_cli_test SOURCES cli/batch_cli_test.cpp)
+mathchan_test(run_batch_cli_test SOURCES cli/run_batch_cli_test.cpp)
 add_subdirectory(plugin_fixtures)
 mathchan_test(plugin_loader_test SOURCES unit/plugin_loader_test.cpp)
 add_dependencies(plugin_loader_test mathchan_signal_module mathchan_example_plugin

@@ -6,6 +6,7 @@ add_executable(mathchan
   info_command.cpp
   convert_command.cpp
   simulate_command.cpp
+  batch.cpp
   input_files.cpp
   log_session.cpp
   measure_command.cpp

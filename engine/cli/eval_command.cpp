@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
 #include "mathchan/graph.hpp"
@@ -69,10 +70,7 @@ Command eval_command() {
             };
             auto o = std::make_shared<Options>();
             app.add_option("log", o->log, "Input log (.vbo, .csv)")->required()->type_name("LOG");
-            app.add_option("-c,--channels", o->files, "Channel file (repeatable)")
-                ->required()
-                ->type_name("FILE.ch")
-                ->allow_extra_args(false);
+            add_channel_file_option(app, o->files, "Channel file (repeatable)")->required();
             app.add_option("-o,--output", o->output,
                            "Write the log plus the derived channels (.vbo or .csv)")
                 ->type_name("OUT");

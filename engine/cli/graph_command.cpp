@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
 #include "mathchan/graph.hpp"
@@ -41,10 +42,7 @@ Command graph_command() {
               bool json = false;
             };
             auto o = std::make_shared<Options>();
-            app.add_option("-c,--channels", o->files, "Channel file (repeatable)")
-                ->required()
-                ->type_name("FILE.ch")
-                ->allow_extra_args(false);
+            add_channel_file_option(app, o->files, "Channel file (repeatable)")->required();
             app.add_option("log", o->log, "Log whose channels are the inputs (optional)")
                 ->type_name("LOG");
             app.add_option("--const", o->constants, "Override a constant: name=value")

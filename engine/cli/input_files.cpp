@@ -82,4 +82,12 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& arguments
   return files;
 }
 
+bool is_log_file_name(const std::string& name) { return is_log_name(name); }
+
+bool names_several(const std::string& argument) {
+  std::error_code ec;
+  if (fs::is_directory(argument, ec)) return true;
+  return !fs::exists(argument, ec) && argument.find_first_of("*?[") != std::string::npos;
+}
+
 }  // namespace mathchan::cli

@@ -11,4 +11,11 @@ namespace mathchan::cli {
 /// folder holds no log or a pattern matches nothing.
 [[nodiscard]] std::vector<std::string> expand_inputs(const std::vector<std::string>& arguments);
 
+/// True when the name ends in .vbo or .csv (any case).
+[[nodiscard]] bool is_log_file_name(const std::string& name);
+
+/// True when `argument` stands for several logs: a folder, or a pattern (with * ? or [) that
+/// is not itself the name of a file.
+[[nodiscard]] bool names_several(const std::string& argument);
+
 }  // namespace mathchan::cli

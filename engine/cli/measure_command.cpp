@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -8,13 +9,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
 #include "input_files.hpp"
 #include "log_session.hpp"
 #include "mathchan/error.hpp"
 #include "measure_table.hpp"
-#include "parallel.hpp"
 #include "terminal.hpp"
 #include "window_selection.hpp"
 
@@ -57,48 +58,59 @@ Command measure_command() {
           [](CLI::App& app, Context& context) -> Action {
             auto o = std::make_shared<MeasureOptions>();
             app.add_option("LOG", o->logs, "Logs, folders or patterns")->required();
-            app.add_option("-c,--channels-file", o->channel_files,
-                           "Channel file whose definitions can be measured (repeatable)")
-                ->type_name("FILE.ch");
+            add_channel_file_option(app, o->channel_files,
+                                    "Channel file whose definitions can be measured (repeatable)");
             add_window_options(app, o->window);
             app.add_option("--channels", o->channels, "Channels to measure (default: all)")
                 ->delimiter(',')
                 ->type_name("A,B,...");
             app.add_flag("--csv", o->csv, "Write CSV (one header row, a file column)");
             app.add_flag("--json", o->json, "Write JSON");
-            app.add_option("--jobs", o->jobs, "Logs processed at once (default: every core)");
+            add_jobs_option(app, o->jobs);
             return [o, &context]() {
               if (o->csv && o->json) throw UsageError("choose one of --csv and --json");
               const auto files = expand_inputs(o->logs);
               const ChannelSet channel_set = load_channel_set(o->channel_files);
               std::vector<std::optional<MeasureResult>> results(files.size());
-              for_each_index(files.size(), job_count(o->jobs), [&](std::size_t i) {
+              const BatchErrors errors = run_batch(context, files, o->jobs, [&](std::size_t i) {
                 results[i] = measure_one(context, files[i], channel_set, *o);
               });
+              if (std::none_of(results.begin(), results.end(),
+                               [](const auto& r) { return r.has_value(); })) {
+                print_batch_errors(context.err, files, errors);
+                return batch_exit_code(errors, false);
+              }
               if (o->json) {
                 nlohmann::json logs = nlohmann::json::array();
                 for (const auto& r : results) {
+                  if (!r) continue;
                   logs.push_back({{"file", r->file},
                                   {"window", window_json(r->window)},
                                   {"channels", measure_json(r->rows)}});
                 }
                 context.out << nlohmann::json{{"logs", logs}}.dump(2) << '\n';
               } else if (o->csv) {
-                for (std::size_t i = 0; i < results.size(); ++i) {
-                  context.out << measure_csv(results[i]->rows,
-                                             files.size() > 1 ? results[i]->file : "", i == 0);
+                bool header = true;
+                for (const auto& r : results) {
+                  if (!r) continue;
+                  context.out << measure_csv(r->rows, files.size() > 1 ? r->file : "", header);
+                  header = false;
                 }
               } else {
-                for (std::size_t i = 0; i < results.size(); ++i) {
-                  const auto& r = *results[i];
-                  if (i > 0) context.out << '\n';
+                bool first = true;
+                for (const auto& result : results) {
+                  if (!result) continue;
+                  const auto& r = *result;
+                  if (!first) context.out << '\n';
+                  first = false;
                   if (!context.quiet) {
                     context.out << fmt::format("{}: {}\n", r.file, describe_window(r.window));
                   }
                   context.out << measure_text(r.rows);
                 }
               }
-              return 0;
+              print_batch_errors(context.err, files, errors);
+              return batch_exit_code(errors, false);
             };
           }};
 }

@@ -1,10 +1,13 @@
+#include <filesystem>
 #include <memory>
 #include <optional>
 
 #include <fmt/format.h>
 
+#include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "input_files.hpp"
 #include "log_session.hpp"
 #include "mathchan/error.hpp"
 #include "mathchan/plot.hpp"
@@ -80,11 +83,11 @@ Command plot_command() {
       [](CLI::App& app, Context& context) -> Action {
         auto o = std::make_shared<PlotCommandOptions>();
         app.add_option("LOG CHANNEL", o->positional,
-                       "The log, then the channels to plot (one panel per unit)")
+                       "The logs (files, folders or patterns), then the channels to plot (one "
+                       "panel per unit; with several logs each channel of every log)")
             ->required();
-        app.add_option("-c,--channels-file", o->channel_files,
-                       "Channel file whose definitions can be plotted (repeatable)")
-            ->type_name("FILE.ch");
+        add_channel_file_option(app, o->channel_files,
+                                "Channel file whose definitions can be plotted (repeatable)");
         app.add_option("--x", o->x, "Horizontal axis: time, distance or a channel")
             ->capture_default_str()
             ->type_name("time|distance|CHANNEL");
@@ -99,34 +102,80 @@ Command plot_command() {
             ->type_name("OUT.png|OUT.svg");
         return [o, &context]() {
           (void)plot_format_for(o->output);
-          const std::string log = o->positional.front();
-          const std::vector<std::string> names(o->positional.begin() + 1, o->positional.end());
+          // The leading arguments that name files, folders or patterns are the logs; the
+          // channels follow.
+          std::size_t first_channel = 0;
+          while (first_channel < o->positional.size() &&
+                 (std::filesystem::exists(o->positional[first_channel]) ||
+                  names_several(o->positional[first_channel]))) {
+            ++first_channel;
+          }
+          if (first_channel == 0) {
+            throw UsageError(
+                fmt::format("log '{}' does not exist; name the logs first, then the channels",
+                            o->positional.front()));
+          }
+          const auto logs = expand_inputs(std::vector<std::string>(
+              o->positional.begin(), o->positional.begin() + static_cast<long>(first_channel)));
+          const std::vector<std::string> names(
+              o->positional.begin() + static_cast<long>(first_channel), o->positional.end());
+          for (const auto& name : names) {
+            if (is_log_file_name(name)) {
+              throw UsageError(fmt::format(
+                  "log '{}' does not exist; name existing logs first, then the channels", name));
+            }
+          }
           if (names.empty() && !o->track) {
-            throw UsageError("name the channels to plot after the log, or use --track");
+            throw UsageError("name the channels to plot after the logs, or use --track");
           }
           const ChannelSet channel_set = load_channel_set(o->channel_files);
-          LogSession session(context.registry, log, channel_set);
+          std::vector<std::unique_ptr<LogSession>> sessions;
+          for (const auto& log : logs) {
+            sessions.push_back(std::make_unique<LogSession>(context.registry, log, channel_set));
+          }
+          const bool several = logs.size() > 1;
           PlotOptions options;
-          options.title = o->title.empty() ? log : o->title;
+          options.title = !o->title.empty() ? o->title
+                          : several         ? fmt::format("{} logs", logs.size())
+                                            : logs.front();
           options.width = o->width;
           options.height = o->height;
           options.from = o->from;
           options.to = o->to;
-          options.inputs.push_back(log);
+          options.inputs = logs;
           for (const auto& f : o->channel_files) options.inputs.push_back(f);
+          // With several logs every legend entry starts with the log's file name.
+          const auto label = [&](const LogSession& session, const Channel& channel) {
+            if (!several) return std::string();
+            const std::string name = std::filesystem::path(session.path()).filename().string();
+            return channel.unit().empty()
+                       ? fmt::format("{}: {}", name, channel.name())
+                       : fmt::format("{}: {} [{}]", name, channel.name(), channel.unit());
+          };
           if (o->track) {
-            const auto [lat, lon] = track_channels(session);
-            plot_track(lat, lon, o->output, options);
-          } else {
-            std::vector<ChannelPtr> channels;
-            for (const auto& name : names) channels.push_back(session.channel(name));
-            if (o->x == "time") {
-              plot_time_series(channels, o->output, options);
-            } else {
-              const ChannelPtr x = o->x == "distance" ? distance_channel(context.registry, session)
-                                                      : session.channel(o->x);
-              plot_xy(x, channels, o->output, options);
+            std::vector<PlotTrack> tracks;
+            for (auto& session : sessions) {
+              const auto [lat, lon] = track_channels(*session);
+              tracks.push_back(
+                  {lat, lon,
+                   several ? std::filesystem::path(session->path()).filename().string() : "track"});
             }
+            plot_tracks(tracks, o->output, options);
+          } else {
+            std::vector<PlotSeries> curves;
+            for (const auto& name : names) {
+              for (auto& session : sessions) {
+                const ChannelPtr y = session->channel(name);
+                ChannelPtr x;
+                if (o->x == "distance") {
+                  x = distance_channel(context.registry, *session);
+                } else if (o->x != "time") {
+                  x = session->channel(o->x);
+                }
+                curves.push_back({y, x, label(*session, *y)});
+              }
+            }
+            plot_series(curves, o->output, options);
           }
           if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o->output);
           return 0;

@@ -21,6 +21,15 @@ std::string with_unit(double value, const std::string& unit) {
 
 }  // namespace
 
+std::string key_values(const ScriptReport& report) {
+  std::string values;
+  for (const auto& v : report.values) {
+    if (!values.empty()) values += ", ";
+    values += fmt::format("{} = {}", v.name, with_unit(v.value, v.unit));
+  }
+  return values;
+}
+
 ScriptOutcome run_checks(const Registry& registry, const std::string& script,
                          const std::string& log, const std::vector<std::string>& set) {
   ScriptOptions options;
@@ -48,12 +57,7 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
     check.detail = c.clause;
     outcome.checks.push_back(std::move(check));
   }
-  std::string values;
-  for (const auto& v : report.values) {
-    if (!values.empty()) values += ", ";
-    values += fmt::format("{} = {}", v.name, with_unit(v.value, v.unit));
-  }
-  outcome.key_values = values;
+  outcome.key_values = key_values(report);
   return outcome;
 }
 

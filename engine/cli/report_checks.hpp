@@ -6,6 +6,7 @@
 
 #include "mathchan/registry.hpp"
 #include "mathchan/report.hpp"
+#include "mathchan/script.hpp"
 
 namespace mathchan::cli {
 
@@ -15,6 +16,9 @@ struct ScriptOutcome {
   bool passed = true;
   std::string key_values;  ///< "R25-R5 = 0.55 m, ..." for the summary table
 };
+
+/// The script's values as "name = value unit, ..." for a summary table.
+[[nodiscard]] std::string key_values(const ScriptReport& report);
 
 /// Runs `script` on `log` in the sandbox with `--set` values ("key=value"); ScriptError etc.
 /// propagate with their exit codes.

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
 #include "input_files.hpp"
@@ -10,7 +11,6 @@
 #include "mathchan/error.hpp"
 #include "mathchan/report.hpp"
 #include "measure_table.hpp"
-#include "parallel.hpp"
 #include "report_checks.hpp"
 #include "terminal.hpp"
 #include "window_selection.hpp"
@@ -90,9 +90,8 @@ Command report_command() {
           [](CLI::App& app, Context& context) -> Action {
             auto o = std::make_shared<ReportOptions>();
             app.add_option("LOG", o->logs, "Logs, folders or patterns")->required();
-            app.add_option("-c,--channels-file", o->channel_files,
-                           "Channel file whose definitions the report shows (repeatable)")
-                ->type_name("FILE.ch");
+            add_channel_file_option(app, o->channel_files,
+                                    "Channel file whose definitions the report shows (repeatable)");
             app.add_option("--script", o->script, "Lua test script whose checks the report shows")
                 ->type_name("S.lua");
             app.add_option("--set", o->set, "Set a script parameter (repeatable)")
@@ -102,7 +101,7 @@ Command report_command() {
                 ->type_name("A,B,...");
             add_window_options(app, o->window);
             app.add_option("--title", o->title, "Title of the report");
-            app.add_option("--jobs", o->jobs, "Logs processed at once (default: every core)");
+            add_jobs_option(app, o->jobs);
             app.add_option("-o,--output", o->output, "Report to write")
                 ->required()
                 ->type_name("REPORT.html");
@@ -110,13 +109,10 @@ Command report_command() {
               const auto files = expand_inputs(o->logs);
               const ChannelSet channel_set = load_channel_set(o->channel_files);
               std::vector<std::optional<LogResult>> results(files.size());
-              ProgressBar progress(context.err, files.size(),
-                                   stderr_is_terminal() && !context.quiet);
-              for_each_index(files.size(), job_count(o->jobs), [&](std::size_t i) {
+              const BatchErrors errors = run_batch(context, files, o->jobs, [&](std::size_t i) {
                 results[i] = process(context, files[i], channel_set, *o);
-                progress.advance(files[i]);
               });
-              progress.finish();
+              print_batch_errors(context.err, files, errors);
 
               ReportContent content;
               content.title = !o->title.empty() ? o->title
@@ -124,26 +120,37 @@ Command report_command() {
                                   ? fmt::format("mathchan report: {}", files[0])
                                   : fmt::format("mathchan report: {} logs", files.size());
               for (auto& r : results) {
+                if (!r) continue;
                 content.logs.push_back(r->section);
                 for (auto& p : r->provenance) content.provenance.push_back(p);
               }
               if (!o->script.empty()) {
                 content.provenance.push_back({"script", o->script, sha256_of_file(o->script)});
               }
-              write_report(content, o->output);
+              if (!content.logs.empty()) write_report(content, o->output);
 
               std::vector<SummaryRow> summary;
-              bool all_passed = true;
-              for (const auto& r : results) {
-                summary.push_back({r->section.name, r->samples, r->duration, r->section.verdict,
-                                   r->outcome.key_values});
-                all_passed = all_passed && (o->script.empty() || r->outcome.passed);
+              bool any_failed = false;
+              for (std::size_t i = 0; i < results.size(); ++i) {
+                if (errors[i]) {
+                  summary.push_back({files[i], 0, 0.0, "ERROR", first_line(errors[i]->message)});
+                  continue;
+                }
+                const auto& r = *results[i];
+                summary.push_back({r.section.name, r.samples, r.duration, r.section.verdict,
+                                   r.outcome.key_values});
+                any_failed = any_failed || (!o->script.empty() && !r.outcome.passed);
               }
               if (!context.quiet) {
-                context.out << summary_table(summary, stdout_is_terminal());
-                context.err << fmt::format("mathchan: wrote {}\n", o->output);
+                context.out << summary_table(summary, colour_on_stdout());
+                if (!content.logs.empty()) {
+                  context.err << fmt::format("mathchan: wrote {}\n", o->output);
+                } else {
+                  context.err << fmt::format("mathchan: no log could be read; {} was not written\n",
+                                             o->output);
+                }
               }
-              return all_passed ? 0 : static_cast<int>(ExitCode::kCheckFailed);
+              return batch_exit_code(errors, any_failed);
             };
           }};
 }

@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -9,14 +11,18 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "input_files.hpp"
 #include "mathchan/atomic_file.hpp"
 #include "mathchan/error.hpp"
 #include "mathchan/log_io.hpp"
 #include "mathchan/measure.hpp"
 #include "mathchan/report.hpp"
 #include "mathchan/script.hpp"
+#include "report_checks.hpp"
+#include "terminal.hpp"
 
 namespace mathchan::cli {
 
@@ -27,6 +33,8 @@ struct RunOptions {
   std::vector<std::string> set;
   std::string json;
   std::string report;
+  bool each = false;
+  unsigned jobs = 0;
   bool help = false;
   std::uint64_t max_instructions = ScriptLimits{}.max_instructions;
   std::size_t max_memory_mib = ScriptLimits{}.max_memory_bytes >> 20;
@@ -76,7 +84,7 @@ void print_help(std::ostream& out, const ScriptInfo& info) {
   }
 }
 
-void print_human(std::ostream& out, const ScriptReport& report) {
+void print_human(std::ostream& out, const ScriptReport& report, bool colour) {
   out << "script   " << report.script << '\n';
   for (const auto& input : report.inputs) out << "input    " << input << '\n';
   if (!report.parameters.empty()) {
@@ -116,7 +124,7 @@ void print_human(std::ostream& out, const ScriptReport& report) {
   if (!report.checks.empty()) {
     out << "\nchecks\n";
     for (const auto& c : report.checks) {
-      out << "  " << (c.pass ? "PASS" : "FAIL") << "  " << c.name;
+      out << "  " << coloured_verdict(c.pass ? "PASS" : "FAIL", c.pass, colour) << "  " << c.name;
       if (!c.clause.empty()) out << " (" << c.clause << ")";
       out << ": " << with_unit(c.value, c.unit);
       if (!c.comparison.empty()) {
@@ -126,7 +134,8 @@ void print_human(std::ostream& out, const ScriptReport& report) {
       out << '\n';
     }
   }
-  out << "\nverdict: " << (report.passed() ? "PASS" : "FAIL") << '\n';
+  out << "\nverdict: "
+      << coloured_verdict(report.passed() ? "PASS" : "FAIL", report.passed(), colour) << '\n';
 }
 
 nlohmann::json to_json(const ParamValue& value) {
@@ -175,11 +184,9 @@ std::string file_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
-// The HTML report: each log the script opened with its plotted channels, the Measure table over
-// the script's window, and the checks and verdict on the first log.
-void write_html_report(const ScriptReport& report, const std::string& path) {
-  ReportContent content;
-  content.title = "mathchan run " + file_name(report.script);
+// Adds one run to an HTML report: each log the script opened with its plotted channels, the
+// Measure table over the script's window, and the checks and verdict on the first log.
+void add_to_report(ReportContent& content, const ScriptReport& report) {
   static const Dataset kNoLog;
   std::vector<const Dataset*> logs;
   for (const auto& log : report.logs) logs.push_back(log.get());
@@ -241,8 +248,126 @@ void write_html_report(const ScriptReport& report, const std::string& path) {
   for (const auto& input : report.inputs) {
     content.provenance.push_back({"log", input, sha256_of_file(input)});
   }
-  content.provenance.push_back({"script", report.script, sha256_of_file(report.script)});
-  write_report(content, path);
+}
+
+ScriptOptions script_options(const RunOptions& o, const std::vector<std::string>& logs) {
+  ScriptOptions options;
+  options.logs = logs;
+  options.set = parse_set(o.set);
+  options.limits.max_instructions = o.max_instructions;
+  options.limits.max_memory_bytes = o.max_memory_mib << 20;
+  options.open_log = [](const std::string& path) { return read_log(path); };
+  options.write_log = [](const Dataset& dataset, const std::string& path) {
+    write_log(dataset, path);
+  };
+  return options;
+}
+
+void write_json(const std::string& path, const nlohmann::json& json,
+                std::vector<std::string> inputs) {
+  write_file_atomically(
+      path, [&](std::ostream& out) { out << json.dump(2) << '\n'; }, inputs);
+}
+
+// One run of a batch: what it printed and reported, kept by index until every run is done.
+struct BatchRun {
+  std::string printed;  ///< the script's prints, then its human output
+  nlohmann::json json;
+  std::optional<ScriptReport> report;  ///< kept only for --report
+  SummaryRow row;
+  bool passed = false;
+};
+
+// `run SCRIPT LOG... --each` (or a folder or pattern): the script once per log, --jobs at once;
+// the output of each run in input order, then the summary table.
+int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& script,
+                      const std::vector<std::string>& files) {
+  std::vector<BatchRun> runs(files.size());
+  const bool json_to_stdout = o.json == "-";
+  const bool colour = !json_to_stdout && colour_on_stdout();
+  const BatchErrors errors = run_batch(context, files, o.jobs, [&](std::size_t i) {
+    ScriptOptions options = script_options(o, {files[i]});
+    std::ostringstream printed;
+    options.print = [&printed](const std::string& line) { printed << line << '\n'; };
+    ScriptReport report = run_script(script, context.registry, options);
+    if (!json_to_stdout) print_human(printed, report, colour);
+    BatchRun& run = runs[i];
+    run.printed = printed.str();
+    run.json = to_json(report);
+    run.passed = report.passed();
+    run.row.file = files[i];
+    if (!report.logs.empty() && !report.logs.front()->empty()) {
+      const Channel& first = *report.logs.front()->channels().front();
+      run.row.samples = first.size();
+      run.row.duration = first.time_base()->duration();
+    }
+    run.row.verdict = run.passed ? "PASS" : "FAIL";
+    run.row.key_values = key_values(report);
+    if (!o.report.empty()) run.report = std::move(report);
+  });
+
+  nlohmann::json json_runs = nlohmann::json::array();
+  std::vector<SummaryRow> rows;
+  std::size_t passed = 0;
+  std::size_t failed = 0;
+  std::size_t errored = 0;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (errors[i]) {
+      ++errored;
+      json_runs.push_back(
+          {{"script", script},
+           {"inputs", {files[i]}},
+           {"error", {{"exit_code", errors[i]->exit_code}, {"message", errors[i]->message}}},
+           {"verdict", "error"}});
+      rows.push_back({files[i], 0, 0.0, "ERROR", first_line(errors[i]->message)});
+      continue;
+    }
+    const BatchRun& run = runs[i];
+    (run.passed ? passed : failed) += 1;
+    json_runs.push_back(run.json);
+    rows.push_back(run.row);
+    if (json_to_stdout) {
+      context.err << run.printed;
+    } else if (!context.quiet) {
+      context.out << fmt::format("=== {} (run {} of {}) ===\n", files[i], i + 1, files.size())
+                  << run.printed << '\n';
+    }
+  }
+  print_batch_errors(context.err, files, errors);
+  const std::string verdict = errored > 0 ? "error" : failed > 0 ? "fail" : "pass";
+  const nlohmann::json json{{"runs", json_runs},
+                            {"summary",
+                             {{"runs", files.size()},
+                              {"passed", passed},
+                              {"failed", failed},
+                              {"errors", errored},
+                              {"verdict", verdict}}}};
+  if (json_to_stdout) {
+    context.out << json.dump(2) << '\n';
+  } else {
+    if (!context.quiet) context.out << "summary\n";
+    context.out << summary_table(rows, colour);
+    if (!o.json.empty()) {
+      std::vector<std::string> inputs = files;
+      inputs.push_back(script);
+      write_json(o.json, json, inputs);
+    }
+  }
+  if (!o.report.empty()) {
+    ReportContent content;
+    content.title = fmt::format("mathchan run {}: {} logs", file_name(script), files.size());
+    for (const auto& run : runs) {
+      if (run.report) add_to_report(content, *run.report);
+    }
+    content.provenance.push_back({"script", script, sha256_of_file(script)});
+    if (content.logs.empty()) {
+      context.err << fmt::format("mathchan: no run succeeded; {} was not written\n", o.report);
+    } else {
+      write_report(content, o.report);
+      if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o.report);
+    }
+  }
+  return batch_exit_code(errors, failed > 0);
 }
 
 }  // namespace
@@ -265,6 +390,9 @@ Command run_command() {
         app.add_option("--report", o->report,
                        "Write a self-contained HTML report of the logs, plots and checks")
             ->type_name("OUT.html");
+        app.add_flag("--each", o->each,
+                     "Run the script once per log (implied by a folder or a pattern)");
+        add_jobs_option(app, o->jobs);
         app.add_option("--max-instructions", o->max_instructions,
                        "Stop the script after this many Lua instructions")
             ->capture_default_str()
@@ -274,6 +402,8 @@ Command run_command() {
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
         app.footer(
+            "Logs named one by one are the inputs of one run; --each, a folder or a pattern runs "
+            "the script once per log and ends with a summary table.\n"
             "Exit codes: 0 every check passed, 1 a check failed, others an error (docs/cli.md).\n"
             "The script may read only the LOGs and 'input' parameters, and write only 'output' "
             "parameters, named on this command line.");
@@ -293,14 +423,17 @@ Command run_command() {
             print_help(context.out, describe_script(script, context.registry, limits));
             return 0;
           }
-          ScriptOptions options;
-          options.logs.assign(o->positional.begin() + 1, o->positional.end());
-          options.set = parse_set(o->set);
-          options.limits = limits;
-          options.open_log = [](const std::string& path) { return read_log(path); };
-          options.write_log = [](const Dataset& dataset, const std::string& path) {
-            write_log(dataset, path);
-          };
+          const std::vector<std::string> logs(o->positional.begin() + 1, o->positional.end());
+          const bool batch = o->each || std::any_of(logs.begin(), logs.end(), names_several);
+          if (batch) {
+            const auto files = expand_inputs(logs);
+            if (files.empty()) {
+              throw UsageError(
+                  fmt::format("--each needs logs; e.g. 'mathchan run {} --each runs/'", script));
+            }
+            return run_batch_of_logs(*o, context, script, files);
+          }
+          ScriptOptions options = script_options(*o, logs);
           const bool json_to_stdout = o->json == "-";
           std::ostream& printed = json_to_stdout ? context.err : context.out;
           options.print = [&printed](const std::string& line) { printed << line << '\n'; };
@@ -308,16 +441,22 @@ Command run_command() {
           if (json_to_stdout) {
             context.out << to_json(report).dump(2) << '\n';
           } else {
-            if (!context.quiet || o->json.empty()) print_human(context.out, report);
+            if (!context.quiet || o->json.empty()) {
+              print_human(context.out, report, colour_on_stdout());
+            }
             if (!o->json.empty()) {
-              std::vector<std::string> inputs = options.logs;
+              std::vector<std::string> inputs = logs;
               inputs.push_back(script);
-              write_file_atomically(
-                  o->json, [&](std::ostream& out) { out << to_json(report).dump(2) << '\n'; },
-                  inputs);
+              write_json(o->json, to_json(report), inputs);
             }
           }
-          if (!o->report.empty()) write_html_report(report, o->report);
+          if (!o->report.empty()) {
+            ReportContent content;
+            content.title = "mathchan run " + file_name(script);
+            add_to_report(content, report);
+            content.provenance.push_back({"script", script, sha256_of_file(script)});
+            write_report(content, o->report);
+          }
           return static_cast<int>(report.passed() ? ExitCode::kOk : ExitCode::kCheckFailed);
         };
       }};

@@ -2,12 +2,19 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <fmt/format.h>
 
 namespace mathchan::cli {
 
 bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 bool stdout_is_terminal() { return isatty(STDOUT_FILENO) == 1; }
+
+bool colour_on_stdout() {
+  const char* no_colour = std::getenv("NO_COLOR");
+  return stdout_is_terminal() && (no_colour == nullptr || *no_colour == '\0');
+}
 
 std::string coloured_verdict(std::string_view text, bool passed, bool colour) {
   if (!colour) return std::string(text);
@@ -29,6 +36,12 @@ void ProgressBar::advance(std::string_view label) {
   err_ << fmt::format("\r\x1b[K[{}{}] {}/{} {}", std::string(filled, '#'),
                       std::string(kWidth - filled, '.'), done_, total_, name)
        << std::flush;
+}
+
+void ProgressBar::print_line(std::string_view line) {
+  std::lock_guard lock(mutex_);
+  if (enabled_ && !finished_) err_ << "\r\x1b[K";
+  err_ << line << '\n' << std::flush;
 }
 
 void ProgressBar::finish() {

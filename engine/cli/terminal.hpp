@@ -12,6 +12,9 @@ namespace mathchan::cli {
 [[nodiscard]] bool stderr_is_terminal();
 /// True when standard output is a terminal.
 [[nodiscard]] bool stdout_is_terminal();
+/// True when results on stdout may be coloured: stdout is a terminal and NO_COLOR is unset or
+/// empty (no-color.org).
+[[nodiscard]] bool colour_on_stdout();
 
 /// `text` in green (pass) or red (fail) when `colour` is on, else unchanged.
 [[nodiscard]] std::string coloured_verdict(std::string_view text, bool passed, bool colour);
@@ -26,6 +29,9 @@ class ProgressBar {
   ~ProgressBar();
   /// Counts one more item done; `label` names it.
   void advance(std::string_view label);
+  /// Writes a whole line of diagnostics above the bar (the bar is drawn again on the next
+  /// advance); works when the bar is disabled too.
+  void print_line(std::string_view line);
   /// Clears the line.
   void finish();
 

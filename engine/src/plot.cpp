@@ -10,6 +10,8 @@
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -29,7 +31,7 @@ std::mutex& plplot_mutex() {
   return mutex;
 }
 
-constexpr std::array<std::array<int, 3>, 9> kPalette{{
+constexpr std::array<std::array<int, 3>, 12> kPalette{{
     {255, 255, 255},  // background
     {40, 40, 40},     // axes and text
     {31, 119, 180},
@@ -39,6 +41,9 @@ constexpr std::array<std::array<int, 3>, 9> kPalette{{
     {148, 103, 189},
     {140, 86, 75},
     {23, 190, 207},
+    {227, 119, 194},
+    {127, 127, 127},
+    {188, 189, 34},
 }};
 constexpr int kFirstSeriesColour = 2;
 constexpr int kGridColour = 1;
@@ -240,7 +245,8 @@ void render(const Figure& figure, const std::string& path, const PlotOptions& op
     std::lock_guard lock(plplot_mutex());
     PLINT stream = 0;
     plmkstrm(&stream);
-    plsdev(format == PlotFormat::kPng ? "pngcairo" : "svgcairo");
+    // PLplot's own SVG device keeps text as <text> (searchable, selectable); cairo draws glyphs.
+    plsdev(format == PlotFormat::kPng ? "pngcairo" : "svg");
     plsfnam(temp.path().c_str());
     plspage(0.0, 0.0, options.width, options.height, 0, 0);
     for (std::size_t i = 0; i < kPalette.size(); ++i) {
@@ -345,46 +351,113 @@ PlotFormat plot_format_for(const std::string& path) {
       fmt::format("cannot tell the image format of '{}'; name the output *.png or *.svg", path));
 }
 
+void plot_series(const std::vector<PlotSeries>& curves, const std::string& path,
+                 const PlotOptions& options) {
+  if (curves.empty()) throw UsageError("no channel to plot; name at least one channel");
+  const bool against_x = curves.front().x != nullptr;
+  bool monotonic = true;
+  std::vector<Series> series;
+  std::vector<std::string> units;
+  for (const auto& curve : curves) {
+    if (!curve.y) throw UsageError("no channel to plot; name at least one channel");
+    if ((curve.x != nullptr) != against_x) {
+      throw UsageError(fmt::format(
+          "channel '{}' is plotted against {} while the first curve is against {}; plot every "
+          "curve against the same axis",
+          curve.y->name(), curve.x ? "a channel" : "time", against_x ? "a channel" : "time"));
+    }
+    std::vector<double> xs;
+    Window w;
+    if (against_x) {
+      require_aligned(*curve.x, *curve.y);
+      w = window_of(*curve.x->time_base(), options);
+      const auto xv = curve.x->values();
+      xs.assign(xv.begin(), xv.end());
+      double previous = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = w.begin; i < w.end; ++i) {
+        if (!std::isfinite(xs[i])) continue;
+        if (xs[i] < previous) monotonic = false;
+        previous = xs[i];
+      }
+    } else {
+      const auto seconds = curve.y->time_base()->seconds();
+      xs.assign(seconds.begin(), seconds.end());
+      w = window_of(*curve.y->time_base(), options);
+    }
+    Series s = series_against(xs, *curve.y, w);
+    if (!curve.label.empty()) s.label = curve.label;
+    series.push_back(std::move(s));
+    units.push_back(curve.y->unit());
+  }
+  std::string x_label = "time [s]";
+  if (against_x) {
+    const Channel& x = *curves.front().x;
+    x_label = x.unit().empty() ? x.name() : fmt::format("{} [{}]", x.name(), x.unit());
+  }
+  Figure figure{panels_by_unit(series, units), x_label, monotonic ? Style::kLines : Style::kPoints,
+                false};
+  render(figure, path, options);
+}
+
 void plot_time_series(const std::vector<ChannelPtr>& channels, const std::string& path,
                       const PlotOptions& options) {
   require_channels(channels);
-  std::vector<Series> series;
-  std::vector<std::string> units;
-  for (const auto& c : channels) {
-    const auto seconds = c->time_base()->seconds();
-    const std::vector<double> x(seconds.begin(), seconds.end());
-    series.push_back(series_against(x, *c, window_of(*c->time_base(), options)));
-    units.push_back(c->unit());
-  }
-  Figure figure{panels_by_unit(series, units), "time [s]", Style::kLines, false};
-  render(figure, path, options);
+  std::vector<PlotSeries> curves;
+  for (const auto& c : channels) curves.push_back({c, nullptr, ""});
+  plot_series(curves, path, options);
 }
 
 void plot_xy(const ChannelPtr& x, const std::vector<ChannelPtr>& channels, const std::string& path,
              const PlotOptions& options) {
   require_channels(channels);
   if (!x) throw UsageError("no channel for the x axis; name one with --x");
-  for (const auto& c : channels) require_aligned(*x, *c);
-  const Window w = window_of(*x->time_base(), options);
-  const auto xv = x->values();
-  const std::vector<double> xs(xv.begin(), xv.end());
-  bool monotonic = true;
-  double previous = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = w.begin; i < w.end; ++i) {
-    if (!std::isfinite(xs[i])) continue;
-    if (xs[i] < previous) monotonic = false;
-    previous = xs[i];
-  }
+  std::vector<PlotSeries> curves;
+  for (const auto& c : channels) curves.push_back({c, x, ""});
+  plot_series(curves, path, options);
+}
+
+void plot_tracks(const std::vector<PlotTrack>& tracks, const std::string& path,
+                 const PlotOptions& options) {
+  if (tracks.empty()) throw UsageError("a track map needs a latitude and a longitude channel");
+  constexpr double kEarthRadius = 6371008.8;
+  constexpr double kRad = std::numbers::pi / 180.0;
+  const auto valid_at = [](std::span<const double> lat, std::span<const double> lon,
+                           std::size_t i) {
+    return std::isfinite(lat[i]) && std::isfinite(lon[i]) && (lat[i] != 0.0 || lon[i] != 0.0);
+  };
+  std::optional<std::pair<double, double>> origin;
   std::vector<Series> series;
-  std::vector<std::string> units;
-  for (const auto& c : channels) {
-    series.push_back(series_against(xs, *c, w));
-    units.push_back(c->unit());
+  for (const auto& track : tracks) {
+    if (!track.latitude_deg || !track.longitude_deg) {
+      throw UsageError("a track map needs a latitude and a longitude channel");
+    }
+    require_aligned(*track.latitude_deg, *track.longitude_deg);
+    const Window w = window_of(*track.latitude_deg->time_base(), options);
+    const auto lat = track.latitude_deg->values();
+    const auto lon = track.longitude_deg->values();
+    if (!origin) {
+      for (std::size_t i = w.begin; i < w.end && !origin; ++i) {
+        if (valid_at(lat, lon, i)) origin = std::make_pair(lat[i], lon[i]);
+      }
+      if (!origin) {
+        throw UsageError(fmt::format(
+            "nothing to plot in '{}': '{}' and '{}' have no valid position in the window", path,
+            track.latitude_deg->name(), track.longitude_deg->name()));
+      }
+    }
+    // Local tangent plane, equirectangular: exact enough over a test track.
+    const double cos_lat0 = std::cos(origin->first * kRad);
+    Series s;
+    s.label = track.label.empty() ? "track" : track.label;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = w.begin; i < w.end; ++i) {
+      const bool valid = valid_at(lat, lon, i);
+      s.x.push_back(valid ? (lon[i] - origin->second) * kRad * cos_lat0 * kEarthRadius : nan);
+      s.y.push_back(valid ? (lat[i] - origin->first) * kRad * kEarthRadius : nan);
+    }
+    series.push_back(std::move(s));
   }
-  const std::string x_label =
-      x->unit().empty() ? x->name() : fmt::format("{} [{}]", x->name(), x->unit());
-  Figure figure{panels_by_unit(series, units), x_label, monotonic ? Style::kLines : Style::kPoints,
-                false};
+  Figure figure{{Panel{"north [m]", std::move(series)}}, "east [m]", Style::kLines, true};
   render(figure, path, options);
 }
 
@@ -393,36 +466,7 @@ void plot_track(const ChannelPtr& latitude_deg, const ChannelPtr& longitude_deg,
   if (!latitude_deg || !longitude_deg) {
     throw UsageError("a track map needs a latitude and a longitude channel");
   }
-  require_aligned(*latitude_deg, *longitude_deg);
-  const Window w = window_of(*latitude_deg->time_base(), options);
-  const auto lat = latitude_deg->values();
-  const auto lon = longitude_deg->values();
-  std::size_t origin = w.begin;
-  while (origin < w.end && !(std::isfinite(lat[origin]) && std::isfinite(lon[origin]) &&
-                             (lat[origin] != 0.0 || lon[origin] != 0.0)))
-    ++origin;
-  if (origin == w.end) {
-    throw UsageError(
-        fmt::format("nothing to plot in '{}': '{}' and '{}' have no valid position in the window",
-                    path, latitude_deg->name(), longitude_deg->name()));
-  }
-  // Local tangent plane, equirectangular: exact enough over a test track.
-  constexpr double kEarthRadius = 6371008.8;
-  constexpr double kRad = std::numbers::pi / 180.0;
-  const double lat0 = lat[origin];
-  const double lon0 = lon[origin];
-  const double cos_lat0 = std::cos(lat0 * kRad);
-  Series s;
-  s.label = "track";
-  for (std::size_t i = w.begin; i < w.end; ++i) {
-    const bool valid =
-        std::isfinite(lat[i]) && std::isfinite(lon[i]) && (lat[i] != 0.0 || lon[i] != 0.0);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    s.x.push_back(valid ? (lon[i] - lon0) * kRad * cos_lat0 * kEarthRadius : nan);
-    s.y.push_back(valid ? (lat[i] - lat0) * kRad * kEarthRadius : nan);
-  }
-  Figure figure{{Panel{"north [m]", {s}}}, "east [m]", Style::kLines, true};
-  render(figure, path, options);
+  plot_tracks({PlotTrack{latitude_deg, longitude_deg, "track"}}, path, options);
 }
 
 }  // namespace mathchan

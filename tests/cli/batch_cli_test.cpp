@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -11,7 +12,9 @@
 #include "support/test_paths.hpp"
 
 using mathchan::test::run_cli;
+using mathchan::test::run_cli_on_terminal;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -92,4 +95,51 @@ TEST(BatchCli, APatternMatchingNothingIsAUsageError) {
   const auto r = run_cli({"report", dir + "/*.vbo", "-o", dir + "/r.html"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("matches no file"));
+}
+
+TEST(BatchCli, ReportDrawsAProgressBarOnlyOnATerminal) {
+  std::vector<std::string> logs;
+  const std::string dir = make_folder(logs);
+  const auto terminal =
+      run_cli_on_terminal({"report", dir + "/logs", "--jobs", "2", "-o", dir + "/r.html"}, false);
+  ASSERT_EQ(terminal.exit_code, 0) << terminal.err;
+  EXPECT_THAT(terminal.err, HasSubstr("8/8"));
+  EXPECT_THAT(terminal.err, HasSubstr("[###"));
+  EXPECT_THAT(terminal.out, HasSubstr(logs.back()));  // the summary still goes to stdout
+  const auto piped = run_cli({"report", dir + "/logs", "--jobs", "2", "-o", dir + "/r.html"});
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_THAT(piped.err, Not(HasSubstr("8/8")));
+  EXPECT_THAT(piped.err, Not(HasSubstr("\r")));
+}
+
+TEST(BatchCli, ABrokenLogIsNamedAndTheOtherLogsAreStillReportedAndMeasured) {
+  std::vector<std::string> logs;
+  const std::string dir = make_folder(logs);
+  const std::string broken = dir + "/logs/run04.vbo";
+  std::ofstream(broken, std::ios::trunc) << "not a log\n";
+  const auto script = mathchan::test::write_speed_script(dir + "/speed.lua");
+  const auto r = run_cli({"report", dir + "/logs", "--script", script, "-o", dir + "/all.html"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;  // an input error wins over failed checks
+  EXPECT_THAT(r.err, HasSubstr("mathchan: error: " + broken));
+  EXPECT_THAT(r.err, HasSubstr("mathchan: wrote " + dir + "/all.html"));
+  std::istringstream summary(r.out);
+  std::string line;
+  std::getline(summary, line);
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    ASSERT_TRUE(std::getline(summary, line));
+    EXPECT_THAT(line, HasSubstr(logs[i]));
+    // 26 + 3 i km/h against the 40 km/h limit.
+    EXPECT_THAT(line, HasSubstr(logs[i] == broken ? "ERROR" : i < 5 ? "PASS" : "FAIL")) << line;
+  }
+  std::ifstream html(dir + "/all.html");
+  std::stringstream bytes;
+  bytes << html.rdbuf();
+  const std::string page = bytes.str();
+  EXPECT_THAT(page, HasSubstr(logs.front()));
+  EXPECT_THAT(page, Not(HasSubstr(broken)));
+
+  const auto measure = run_cli({"measure", dir + "/logs", "--channels", "velocity", "--json"});
+  EXPECT_EQ(measure.exit_code, 3);
+  EXPECT_THAT(measure.err, HasSubstr("mathchan: error: " + broken));
+  EXPECT_EQ(nlohmann::json::parse(measure.out).at("logs").size(), logs.size() - 1);
 }

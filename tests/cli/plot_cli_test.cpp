@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 
 #include <gmock/gmock.h>
@@ -11,6 +12,8 @@
 using mathchan::test::inspect_png;
 using mathchan::test::inspect_svg;
 using mathchan::test::run_cli;
+using mathchan::test::svg_texts;
+using ::testing::Contains;
 using ::testing::HasSubstr;
 
 namespace {
@@ -69,4 +72,72 @@ TEST(PlotCli, UnknownChannelNamesTheNearest) {
   const auto r = run_cli({"plot", log, "velocty", "-o", dir + "/plot.png"});
   EXPECT_EQ(r.exit_code, 5);
   EXPECT_THAT(r.err, HasSubstr("velocity"));
+}
+
+namespace {
+
+// Two simulated circles, opposite directions (opposite signs of yaw rate and lateral
+// acceleration), in a folder "logs".
+std::string two_logs() {
+  const std::string dir = mathchan::test::make_temp_dir();
+  std::filesystem::create_directory(dir + "/logs");
+  for (const auto& [name, direction] : {std::pair{"left", "left"}, std::pair{"right", "right"}}) {
+    const auto r =
+        run_cli({"-q", "simulate", "steady_circle", "--set", std::string("direction=") + direction,
+                 "--set", "duration=15", "-o", dir + "/logs/" + name + ".vbo"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST(PlotCli, SeveralLogsOverlayTheSameChannelsWithTheFileInTheLegend) {
+  const std::string dir = two_logs();
+  const std::string out = dir + "/overlay.svg";
+  const auto r = run_cli(
+      {"plot", dir + "/logs/left.vbo", dir + "/logs/right.vbo", "velocity", "YawRate", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto facts = inspect_svg(out);
+  ASSERT_TRUE(facts.valid) << facts.error;
+  EXPECT_GT(facts.ink, 20.0);
+  const auto texts = svg_texts(out);
+  EXPECT_THAT(texts, Contains("left.vbo: velocity [km/h]"));
+  EXPECT_THAT(texts, Contains("right.vbo: velocity [km/h]"));
+  EXPECT_THAT(texts, Contains("left.vbo: YawRate [deg/s]"));
+  EXPECT_THAT(texts, Contains("right.vbo: YawRate [deg/s]"));
+  // One axis per unit, shared by both logs.
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "km/h"), 1);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "deg/s"), 1);
+}
+
+TEST(PlotCli, SeveralLogsFromAFolderAsXyPlotAndTrackMap) {
+  const std::string dir = two_logs();
+  const auto xy =
+      run_cli({"plot", dir + "/logs", "YawRate", "--x", "Y_Accel", "-o", dir + "/xy.svg"});
+  ASSERT_EQ(xy.exit_code, 0) << xy.err;
+  EXPECT_TRUE(inspect_svg(dir + "/xy.svg").valid);
+  const auto xy_texts = svg_texts(dir + "/xy.svg");
+  EXPECT_THAT(xy_texts, Contains("left.vbo: YawRate [deg/s]"));
+  EXPECT_THAT(xy_texts, Contains("right.vbo: YawRate [deg/s]"));
+  EXPECT_THAT(xy_texts, Contains("Y_Accel [g]"));
+
+  const auto track = run_cli({"plot", dir + "/logs/*.vbo", "--track", "-o", dir + "/track.png"});
+  ASSERT_EQ(track.exit_code, 0) << track.err;
+  const auto facts = inspect_png(dir + "/track.png");
+  ASSERT_TRUE(facts.valid) << facts.error;
+  EXPECT_GT(facts.ink, 0.01);
+  const auto svg = run_cli({"plot", dir + "/logs", "--track", "-o", dir + "/track.svg"});
+  ASSERT_EQ(svg.exit_code, 0) << svg.err;
+  EXPECT_THAT(svg_texts(dir + "/track.svg"), Contains("left.vbo"));
+  EXPECT_THAT(svg_texts(dir + "/track.svg"), Contains("right.vbo"));
+}
+
+TEST(PlotCli, AMissingLogAmongTheArgumentsIsNamed) {
+  const std::string dir = two_logs();
+  const auto r = run_cli(
+      {"plot", dir + "/logs/left.vbo", dir + "/logs/gone.vbo", "velocity", "-o", dir + "/p.png"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("log '" + dir + "/logs/gone.vbo' does not exist"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/p.png"));
 }

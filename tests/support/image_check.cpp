@@ -74,4 +74,28 @@ ImageFacts inspect_svg(const std::string& path) {
   return facts;
 }
 
+std::vector<std::string> svg_texts(const std::string& path) {
+  const std::string svg = read_file(path);
+  std::vector<std::string> texts;
+  static const std::regex kText(R"(<text\b[^>]*>([\s\S]*?)</text>)");
+  static const std::regex kTag(R"(<[^>]*>)");
+  static const std::regex kReference(R"(&#(x?)([0-9A-Fa-f]+);)");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), kText); it != std::sregex_iterator();
+       ++it) {
+    const std::string inner = std::regex_replace((*it)[1].str(), kTag, "");
+    std::string decoded;
+    std::size_t at = 0;
+    for (auto ref = std::sregex_iterator(inner.begin(), inner.end(), kReference);
+         ref != std::sregex_iterator(); ++ref) {
+      decoded += inner.substr(at, static_cast<std::size_t>(ref->position()) - at);
+      const auto code = std::stoul((*ref)[2].str(), nullptr, (*ref)[1].length() > 0 ? 16 : 10);
+      if (code < 0x80) decoded += static_cast<char>(code);  // the tests look for ASCII names
+      at = static_cast<std::size_t>(ref->position() + ref->length());
+    }
+    decoded += inner.substr(at);
+    texts.push_back(decoded);
+  }
+  return texts;
+}
+
 }  // namespace mathchan::test

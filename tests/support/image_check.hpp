@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace mathchan::test {
 
@@ -19,5 +20,8 @@ struct ImageFacts {
 [[nodiscard]] ImageFacts inspect_png(const std::string& path);
 /// Checks an SVG's root element and counts its drawing elements.
 [[nodiscard]] ImageFacts inspect_svg(const std::string& path);
+
+/// The texts of an SVG's <text> elements (character references decoded), in document order.
+[[nodiscard]] std::vector<std::string> svg_texts(const std::string& path);
 
 }  // namespace mathchan::test

@@ -22,6 +22,13 @@ struct CliResult {
                                     const std::vector<std::string>& args,
                                     const std::vector<std::string>& env = {});
 
+/// Runs mathchan with stderr on a pseudo-terminal (and stdout too when `stdout_on_terminal`),
+/// as a user at a terminal would. What the terminal showed is in `err` (newlines as "\r\n");
+/// `out` holds stdout when it is not on the terminal.
+[[nodiscard]] CliResult run_cli_on_terminal(const std::vector<std::string>& args,
+                                            bool stdout_on_terminal,
+                                            const std::vector<std::string>& env = {});
+
 /// Path of the built mathchan binary.
 [[nodiscard]] std::string cli_path();
 

@@ -47,4 +47,32 @@ MATHCHAN_API void plot_xy(const ChannelPtr& x, const std::vector<ChannelPtr>& ch
 MATHCHAN_API void plot_track(const ChannelPtr& latitude_deg, const ChannelPtr& longitude_deg,
                              const std::string& path, const PlotOptions& options = {});
 
+/// One curve of an overlay: `y` against time (`x` null) or against `x` (same time base as `y`),
+/// named `label` in the legend ("" = "name [unit]").
+struct PlotSeries {
+  ChannelPtr y;
+  ChannelPtr x;
+  std::string label;
+};
+
+/// Plots curves from one or several logs (e.g. the same channel of every run), one panel per
+/// unit of `y`, a legend entry per curve. Either every curve is against time or every curve is
+/// against an `x` (UsageError otherwise); the x axis is labelled from the first `x`. Lines, or
+/// points when an `x` is not monotonic in the window. Throws like plot_time_series.
+MATHCHAN_API void plot_series(const std::vector<PlotSeries>& series, const std::string& path,
+                              const PlotOptions& options = {});
+
+/// One track of a track map, named `label` in the legend.
+struct PlotTrack {
+  ChannelPtr latitude_deg;
+  ChannelPtr longitude_deg;
+  std::string label;
+};
+
+/// Plots several tracks on one map, all as east/north metres from the first valid position of
+/// the first track (so runs on the same ground overlay), with equal scales and a legend.
+/// Throws like plot_track; UsageError when no track has a valid position.
+MATHCHAN_API void plot_tracks(const std::vector<PlotTrack>& tracks, const std::string& path,
+                              const PlotOptions& options = {});
+
 }  // namespace mathchan

@@ -1,0 +1,79 @@
+#include "batch.hpp"
+
+#include <chrono>
+#include <exception>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "mathchan/error.hpp"
+#include "parallel.hpp"
+#include "terminal.hpp"
+
+namespace mathchan::cli {
+
+BatchErrors run_batch(const Context& context, const std::vector<std::string>& labels, unsigned jobs,
+                      const std::function<void(std::size_t)>& work) {
+  BatchErrors errors(labels.size());
+  ProgressBar progress(context.err, labels.size(), stderr_is_terminal() && !context.quiet);
+  for_each_index(labels.size(), job_count(jobs), [&](std::size_t i) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      work(i);
+    } catch (const Error& e) {
+      errors[i] = BatchError{static_cast<int>(e.exit_code()), e.what()};
+    } catch (const std::exception& e) {
+      errors[i] = BatchError{static_cast<int>(ExitCode::kInternal),
+                             fmt::format("internal error: {}; please report it", e.what())};
+    }
+    if (context.verbose) {
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+      progress.print_line(fmt::format("mathchan: {}: {} in {:.3f} s", labels[i],
+                                      errors[i] ? "failed" : "done", took.count()));
+    }
+    progress.advance(labels[i]);
+  });
+  progress.finish();
+  return errors;
+}
+
+void print_batch_errors(std::ostream& err, const std::vector<std::string>& labels,
+                        const BatchErrors& errors) {
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (!errors[i]) continue;
+    const std::string& message = errors[i]->message;
+    std::string text = message.find(labels[i]) == std::string::npos
+                           ? fmt::format("{}: {}", labels[i], message)
+                           : message;
+    std::string indented;
+    for (char c : text) {
+      indented += c;
+      if (c == '\n') indented += "  ";
+    }
+    while (!indented.empty() && (indented.back() == ' ' || indented.back() == '\n'))
+      indented.pop_back();
+    err << "mathchan: error: " << indented << '\n';
+  }
+}
+
+std::string first_line(const std::string& message) { return message.substr(0, message.find('\n')); }
+
+int batch_exit_code(const BatchErrors& errors, bool any_check_failed) {
+  for (const auto& error : errors) {
+    if (error) return error->exit_code;
+  }
+  return static_cast<int>(any_check_failed ? ExitCode::kCheckFailed : ExitCode::kOk);
+}
+
+void add_jobs_option(CLI::App& app, unsigned& jobs) {
+  app.add_option("--jobs", jobs, "Logs processed at once (default: every core)")->type_name("N");
+}
+
+CLI::Option* add_channel_file_option(CLI::App& app, std::vector<std::string>& files,
+                                     const std::string& description) {
+  return app.add_option("-c,--channel-file", files, description)
+      ->type_name("FILE.ch")
+      ->allow_extra_args(false);
+}
+
+}  // namespace mathchan::cli
