@@ -27,7 +27,7 @@ target_link_libraries(mathchan PRIVATE mathchan::engine mathchan::signal mathcha
 set(MATHCHAN_EXAMPLE_DIR ${CMAKE_BINARY_DIR}/examples)
 set(MATHCHAN_EXAMPLE_LOGS)
 foreach(scenario steady_circle app_note seed_paper un_r79_trailer iso4138_constant_radius
-                 iso7401_step_steer)
+                 iso4138_constant_speed iso7401_step_steer)
   set(log ${MATHCHAN_EXAMPLE_DIR}/${scenario}.vbo)
   set(truth ${MATHCHAN_EXAMPLE_DIR}/${scenario}_truth.csv)
   add_custom_command(OUTPUT ${log} ${truth}

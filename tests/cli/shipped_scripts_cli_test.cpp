@@ -465,4 +465,49 @@ TEST_P(Iso4138, GradientsMatchTheSimulatorTruth) {
 
 INSTANTIATE_TEST_SUITE_P(BothDirections, Iso4138, ::testing::Values("left", "right"));
 
+class Iso4138ConstantSpeed : public ShippedScript,
+                             public ::testing::WithParamInterface<std::string> {};
+
+// ISO 4138 method=constant_speed on a simulated constant-speed run at 100 km/h (curvature raised
+// slowly; default sensor noise; antenna 0.5 m behind the CoG) against the single-track model's
+// closed forms in the simulator's summary. The uncalibrated gyro's 0.5 % scale error moves the
+// understeer gradient by 0.5 % of (L/V^2 + K), 1.1 % of K: within 2 %. With the calibration the
+// steering gradients are within 0.5 % (the yaw rate leads V kappa by the sideslip rate of the
+// rise, about 0.1 %), the sideslip gradient within 2 % (GPS heading noise). The constant-radius
+// evaluation of the same run misses the Ackermann term L/V^2 of the understeer gradient.
+TEST_P(Iso4138ConstantSpeed, GradientsMatchTheSimulatorTruth) {
+  const auto sim = mathchan::simulate("iso4138_constant_speed", SimParams{{"direction", GetParam()},
+                                                                          {"dual_antenna", 1.0},
+                                                                          {"antenna_x", -0.5},
+                                                                          {"antenna_y", 0.0}});
+  for (const bool calibrated : {false, true}) {
+    std::vector<std::string> set{"method=constant_speed", "cog_dx=0.5"};
+    if (calibrated) {
+      set.push_back("gyro_bias=0.1");
+      set.push_back("gyro_scale_error=0.005");
+    }
+    const auto r = run("iso4138_steady_state", sim, set);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    for (const char* name :
+         {"steering_wheel_angle_gradient", "understeer_gradient", "sideslip_gradient"}) {
+      const double truth = sim.summary.at(name).value;
+      const bool steering = std::string(name) != "sideslip_gradient";
+      const double tolerance = calibrated && steering ? 0.005 : 0.02;
+      EXPECT_NEAR(r.value(name), truth, tolerance * std::abs(truth))
+          << name << " [" << sim.summary.at(name).unit << "] calibrated " << calibrated;
+      std::cout << fmt::format(
+          "[ measured ] ISO 4138 constant speed {} {}{}: {:.5g} vs {:.5g} ({:+.2f} %)\n",
+          GetParam(), name, calibrated ? " (calibrated gyro)" : "", r.value(name), truth,
+          100.0 * (r.value(name) - truth) / std::abs(truth));
+    }
+  }
+  const auto radius =
+      run("iso4138_steady_state", sim, {"cog_dx=0.5", "gyro_bias=0.1", "gyro_scale_error=0.005"});
+  const double with_ackermann =
+      sim.summary.at("understeer_gradient").value + sim.summary.at("ackermann_gradient").value;
+  EXPECT_NEAR(radius.value("understeer_gradient"), with_ackermann, 0.005 * with_ackermann);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothDirections, Iso4138ConstantSpeed, ::testing::Values("left", "right"));
+
 }  // namespace

@@ -49,9 +49,9 @@ double translated_radius(double radius_m, double beta_m, double dx, double dy) {
 TEST(SimulatorScenarios, AreListedInOrder) {
   std::vector<std::string> names;
   for (const auto& s : mathchan::simulator_scenarios()) names.push_back(s.name);
-  EXPECT_THAT(names,
-              ::testing::ElementsAre("steady_circle", "app_note", "seed_paper", "un_r79_trailer",
-                                     "iso4138_constant_radius", "iso7401_step_steer"));
+  EXPECT_THAT(names, ::testing::ElementsAre("steady_circle", "app_note", "seed_paper",
+                                            "un_r79_trailer", "iso4138_constant_radius",
+                                            "iso4138_constant_speed", "iso7401_step_steer"));
 }
 
 TEST(SimulatorScenarios, EveryScenarioRunsWithItsDefaults) {
@@ -174,7 +174,8 @@ TEST(UnR79Trailer, CornerRadiusFollowsFromTheTrailerAntennaAndImu) {
 }
 
 TEST(SteadyCircle, AStepIntoTheCircleIsAUsageError) {
-  for (const char* scenario : {"steady_circle", "app_note", "seed_paper"}) {
+  for (const char* scenario : {"steady_circle", "app_note", "seed_paper", "iso4138_constant_radius",
+                               "iso4138_constant_speed"}) {
     try {
       (void)simulate(scenario, {{"ramp_time", 0.0}});
       ADD_FAILURE() << scenario << ": no error";
@@ -254,6 +255,80 @@ TEST(Iso4138, SideslipGradientIsTheSingleTrackOne) {
                                 (ay[b] - ay[a]);
   const double k = 1500.0 / 2.7 * (1.6 / 110000.0 - 1.1 / 120000.0);
   EXPECT_NEAR(wheel_gradient, 16.0 * k * kDeg, 2e-3 * wheel_gradient);
+}
+
+TEST(Iso4138ConstantSpeed, SpeedStaysAndTheRadiusDecreasesInBothDirections) {
+  for (const char* direction : {"left", "right"}) {
+    const double sign = std::string(direction) == "left" ? 1.0 : -1.0;
+    const auto r =
+        simulate("iso4138_constant_speed", exact({{"rate", 10.0}, {"direction", direction}}));
+    const auto speed = values(r.truth, "speed_cog");
+    const auto radius = values(r.truth, "radius_cog");
+    for (double v : speed) ASSERT_NEAR(v * 3.6, 100.0, 1e-9) << direction;
+    // 100 km/h: R = V^2 / a_y from 0.3 to 5.5 m/s^2, after the 2 s straight and 4 s turn-in.
+    const double v2 = std::pow(100.0 / 3.6, 2);
+    const std::size_t hold = index_at(r.truth, 10.0);
+    const std::size_t last = radius.size() - 1;
+    EXPECT_NEAR(radius[hold], sign * v2 / 0.3, 1e-6) << direction;
+    EXPECT_NEAR(radius[last], sign * v2 / 5.5, 1e-9) << direction;
+    EXPECT_NEAR(r.summary.at("radius_start").value, sign * v2 / 0.3, 1e-9) << direction;
+    EXPECT_NEAR(r.summary.at("radius_end").value, sign * v2 / 5.5, 1e-9) << direction;
+    // The path's curvature (course turned per sample) never falls: the radius decreases.
+    const auto course = values(r.truth, "course_cog");
+    for (std::size_t i = hold; i + 2 <= last; ++i) {
+      ASSERT_GE(sign * (course[i + 2] - course[i + 1]), sign * (course[i + 1] - course[i]) - 1e-9)
+          << direction << " " << i;
+    }
+    const double ay_end = values(r.truth, "ay_cog")[last];
+    EXPECT_NEAR(ay_end, sign * 5.5 * std::cos(values(r.truth, "sideslip_cog")[last] / kDeg), 1e-9);
+  }
+}
+
+// Between the steady holds before and after the rise (the steady state of the single-track
+// model, a_y = V r): delta_H = i_s (L/V^2 + K) a_y, beta = (l_r/V^2 - m l_f/(C_r L)) a_y,
+// with Abe's car, in deg per m/s^2.
+TEST(Iso4138ConstantSpeed, GradientsAreTheSingleTrackOnesInBothDirections) {
+  const double v2 = std::pow(100.0 / 3.6, 2);
+  const double k = 1500.0 / 2.7 * (1.6 / 110000.0 - 1.1 / 120000.0);
+  const double wheel_gradient = 16.0 * (2.7 / v2 + k) * kDeg;
+  const double sideslip_gradient = (1.6 / v2 - 1500.0 * 1.1 / (120000.0 * 2.7)) * kDeg;
+  for (const char* direction : {"left", "right"}) {
+    const auto r =
+        simulate("iso4138_constant_speed", exact({{"rate", 10.0}, {"direction", direction}}));
+    const auto speed = values(r.truth, "speed_cog");
+    const auto yaw_rate = values(r.truth, "yaw_rate");
+    const auto wheel = values(r.truth, "steering_wheel_angle");
+    const auto beta = values(r.truth, "sideslip_cog");
+    const auto radius = values(r.truth, "radius_cog");
+    const std::size_t a = index_at(r.truth, r.summary.at("rise_start").value - 1.0);
+    const std::size_t b = speed.size() - 1;
+    const double ay_a = speed[a] * yaw_rate[a] / kDeg;
+    const double ay_b = speed[b] * yaw_rate[b] / kDeg;
+    const double day = ay_b - ay_a;
+    EXPECT_NEAR(std::abs(day), 5.2, 1e-9) << direction;
+    EXPECT_NEAR((wheel[b] - wheel[a]) / day, wheel_gradient, 1e-9 * wheel_gradient) << direction;
+    EXPECT_NEAR((beta[b] - beta[a]) / day, sideslip_gradient, 1e-9 * std::abs(sideslip_gradient))
+        << direction;
+    const double understeer =
+        ((wheel[b] - wheel[a]) / 16.0 - 2.7 * (1.0 / radius[b] - 1.0 / radius[a]) * kDeg) / day;
+    EXPECT_NEAR(understeer, k * kDeg, 1e-9 * k * kDeg) << direction;
+    EXPECT_NEAR(r.summary.at("steering_wheel_angle_gradient").value, wheel_gradient, 1e-12);
+    EXPECT_NEAR(r.summary.at("understeer_gradient").value, k * kDeg, 1e-12);
+    EXPECT_NEAR(r.summary.at("ackermann_gradient").value, 2.7 / v2 * kDeg, 1e-12);
+    EXPECT_NEAR(r.summary.at("sideslip_gradient").value, sideslip_gradient, 1e-12);
+  }
+}
+
+TEST(Iso4138ConstantSpeed, FallingLateralAccelerationIsAUsageError) {
+  try {
+    (void)simulate("iso4138_constant_speed",
+                   {{"start_lateral_acceleration", 4.0}, {"end_lateral_acceleration", 2.0}});
+    FAIL() << "no error";
+  } catch (const mathchan::UsageError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("scenario 'iso4138_constant_speed': "
+                                    "'start_lateral_acceleration' must be lower than "
+                                    "'end_lateral_acceleration'"));
+  }
 }
 
 TEST(Iso7401, StepSteerReproducesTheReferenceResponse) {

@@ -11,23 +11,24 @@ namespace mathchan::sim {
 
 namespace {
 
-/// A car on a prescribed path: straight running, a smooth curvature ramp into a circle of the
-/// CoG, with the speed any smooth function of time; sideslip and steering follow the
-/// single-track model's steady state at the current speed and curvature.
+/// A car on a prescribed path: straight running, a smooth ramp into a turn of the CoG, with the
+/// speed and the turn's curvature any smooth functions of time; sideslip and steering follow
+/// the single-track model's steady state at the current speed and curvature.
 struct CircleRun {
-  std::function<double(double)> speed;  ///< m/s of the CoG
-  double curvature;                     ///< 1/m of the CoG on the circle, signed
-  double straight_time;                 ///< s
-  double ramp_time;                     ///< s
-  double duration;                      ///< s
+  std::function<double(double)> speed;      ///< m/s of the CoG
+  std::function<double(double)> curvature;  ///< 1/m of the CoG after the turn-in, signed
+  double straight_time;                     ///< s
+  double ramp_time;                         ///< s
+  double duration;                          ///< s
 };
 
 Motion circle_motion(const SingleTrack& vehicle, const CircleRun& run) {
   PrescribedPath path;
   const double t0 = run.straight_time;
   const double t1 = run.straight_time + run.ramp_time;
-  const double k = run.curvature;
-  auto curvature = [t0, t1, k](double t) { return smooth_ramp(t, t0, t1, 0.0, k); };
+  auto curvature = [t0, t1, turn = run.curvature](double t) {
+    return smooth_ramp(t, t0, t1, 0.0, 1.0) * turn(t);
+  };
   auto speed = run.speed;
   path.speed = speed;
   path.curvature = curvature;
@@ -49,18 +50,24 @@ std::function<double(double)> constant(double value) {
 // body's yaw rate an impulse no car can produce (thousands of deg/s in one sample).
 constexpr double kMinRampTime = 0.2;  // s
 
+/// The scenario's `ramp_time` (s), checked.
+double ramp_time(const ScenarioParams& p) {
+  const double ramp = p.non_negative("ramp_time");
+  if (ramp < kMinRampTime) {
+    throw UsageError(fmt::format(
+        "parameter 'ramp_time' of scenario '{}' must be at least {} s, got {}: a step into the "
+        "circle would make the yaw rate an impulse; give a short ramp such as {}",
+        p.scenario(), kMinRampTime, ramp, kMinRampTime));
+  }
+  return ramp;
+}
+
 /// The run at constant `speed` (m/s) into a circle of `curvature` (1/m) from the scenario's
 /// `straight_time`, `ramp_time` and `duration`, checked; puts "circle_start" into `summary`.
 CircleRun circle_run(const ScenarioParams& p, double speed, double curvature,
                      std::map<std::string, ScalarValue>& summary) {
-  CircleRun run{constant(speed), curvature, p.non_negative("straight_time"),
-                p.non_negative("ramp_time"), p.positive("duration")};
-  if (run.ramp_time < kMinRampTime) {
-    throw UsageError(fmt::format(
-        "parameter 'ramp_time' of scenario '{}' must be at least {} s, got {}: a step into the "
-        "circle would make the yaw rate an impulse; give a short ramp such as {}",
-        p.scenario(), kMinRampTime, run.ramp_time, kMinRampTime));
-  }
+  CircleRun run{constant(speed), constant(curvature), p.non_negative("straight_time"), ramp_time(p),
+                p.positive("duration")};
   require_less(p, run.straight_time + run.ramp_time, run.duration,
                "'straight_time' + 'ramp_time' must be shorter than 'duration'");
   summary["circle_start"] = scalar(run.straight_time + run.ramp_time, "s");
@@ -89,8 +96,9 @@ SimulationResult run_steady_circle(const ScenarioParams& p) {
   const Rig rig = car_rig_from(p);
   const double speed = p.positive("speed") * kKmh;
   std::map<std::string, ScalarValue> summary;
-  const CircleRun run = circle_run(p, speed, p.turn_sign() / p.positive("radius"), summary);
-  add_steady_summary(summary, vehicle, rig, speed, run.curvature);
+  const double curvature = p.turn_sign() / p.positive("radius");
+  const CircleRun run = circle_run(p, speed, curvature, summary);
+  add_steady_summary(summary, vehicle, rig, speed, curvature);
   return record(p, circle_motion(vehicle, run), rig, vehicle.steering_ratio, run.duration,
                 std::move(summary));
 }
@@ -165,10 +173,10 @@ SimulationResult run_seed_paper(const ScenarioParams& p) {
   const Rig rig = car_rig_from(p);
   const double speed = p.positive("speed") * kKmh;
   std::map<std::string, ScalarValue> summary;
-  const CircleRun run = circle_run(p, speed, p.turn_sign() / p.positive("radius"), summary);
-  add_steady_summary(summary, vehicle, rig, speed, run.curvature);
+  const double kappa = p.turn_sign() / p.positive("radius");
+  const CircleRun run = circle_run(p, speed, kappa, summary);
+  add_steady_summary(summary, vehicle, rig, speed, kappa);
   if (!rig.optical.empty()) {
-    const double kappa = run.curvature;
     const double beta = vehicle.steady_sideslip(speed, kappa);
     const Eigen::Vector2d c = rig.at(rig.optical);
     const double r = speed * kappa;
@@ -208,35 +216,81 @@ std::vector<ParamSpec> seed_paper_params() {
   return params;
 }
 
+/// Timing of an ISO 4138 run: straight running, the turn-in ramp, a hold, a slow smooth rise
+/// (of the speed or of the curvature) and an end hold.
+struct RiseTiming {
+  double straight_time;  ///< s
+  double ramp_time;      ///< s
+  double rise_start;     ///< s
+  double rise_end;       ///< s
+  double duration;       ///< s
+};
+
+/// The scenario's ISO 4138 timing, checked; puts "rise_start" and "rise_end" into `summary`.
+RiseTiming rise_timing(const ScenarioParams& p, std::map<std::string, ScalarValue>& summary) {
+  RiseTiming timing{};
+  timing.straight_time = p.non_negative("straight_time");
+  timing.ramp_time = ramp_time(p);
+  timing.rise_start = timing.straight_time + timing.ramp_time + p.non_negative("hold_time");
+  timing.rise_end = timing.rise_start + p.positive("rise_time");
+  timing.duration = timing.rise_end + p.non_negative("end_hold_time");
+  summary["rise_start"] = scalar(timing.rise_start, "s");
+  summary["rise_end"] = scalar(timing.rise_end, "s");
+  return timing;
+}
+
+std::vector<ParamSpec> rise_timing_params(const std::string& start, const std::string& end,
+                                          const std::string& rising) {
+  return {
+      number_param("straight_time", "s", 2.0, "straight running before the turn-in"),
+      number_param("ramp_time", "s", 4.0,
+                   "curvature ramp from straight into the turn (at least 0.2 s)"),
+      number_param("hold_time", "s", 5.0, "steady circle at " + start + " before the rise"),
+      number_param("rise_time", "s", 120.0,
+                   "slow, smooth rise of the " + rising + " from " + start + " to " + end),
+      number_param("end_hold_time", "s", 5.0, "steady circle at " + end + " after the rise"),
+  };
+}
+
+/// The single-track model's ISO 4138 gradients against a_y (deg/(m/s^2)) into `summary`, for a
+/// run whose CoG curvature changes with a_y by `curvature_gradient` (1/m per m/s^2: 0 on a
+/// constant radius, 1/V^2 at constant speed), from delta = L kappa + K a_y and
+/// beta = l_r kappa - m l_f a_y / (C_r L).
+void add_gradient_summary(std::map<std::string, ScalarValue>& summary, const SingleTrack& vehicle,
+                          double curvature_gradient) {
+  const double length = vehicle.wheelbase();
+  const double k = vehicle.understeer_gradient();
+  const double ackermann = length * curvature_gradient;
+  const std::string unit = "deg/(m/s^2)";
+  summary["understeer_gradient"] = scalar(k * kDeg, unit);
+  summary["ackermann_gradient"] = scalar(ackermann * kDeg, unit);
+  summary["steering_wheel_angle_gradient"] =
+      scalar((ackermann + k) * vehicle.steering_ratio * kDeg, unit);
+  summary["sideslip_gradient"] = scalar(
+      (vehicle.lr * curvature_gradient - vehicle.mass * vehicle.lf / (vehicle.cr * length)) * kDeg,
+      unit);
+}
+
 SimulationResult run_iso4138(const ScenarioParams& p) {
   const SingleTrack vehicle = vehicle_from(p);
   const Rig rig = car_rig_from(p);
   const double v0 = p.positive("start_speed") * kKmh;
   const double v1 = p.positive("end_speed") * kKmh;
   require_less(p, v0, v1, "'start_speed' must be lower than 'end_speed'");
-  const double straight = p.non_negative("straight_time");
-  const double ramp = p.non_negative("ramp_time");
-  const double rise_start = straight + ramp + p.non_negative("hold_time");
-  const double rise_end = rise_start + p.positive("rise_time");
-  const double duration = rise_end + p.non_negative("end_hold_time");
-  CircleRun run{[v0, v1, rise_start, rise_end](double t) {
-                  return smooth_ramp(t, rise_start, rise_end, v0, v1);
-                },
-                p.turn_sign() / p.positive("radius"), straight, ramp, duration};
-  const double length = vehicle.wheelbase();
   std::map<std::string, ScalarValue> summary;
-  summary["rise_start"] = scalar(rise_start, "s");
-  summary["rise_end"] = scalar(rise_end, "s");
-  summary["lateral_acceleration_start"] = scalar(v0 * v0 * std::abs(run.curvature), "m/s^2");
-  summary["lateral_acceleration_end"] = scalar(v1 * v1 * std::abs(run.curvature), "m/s^2");
-  summary["understeer_gradient"] = scalar(vehicle.understeer_gradient() * kDeg, "deg/(m/s^2)");
-  summary["steering_wheel_angle_gradient"] =
-      scalar(vehicle.understeer_gradient() * vehicle.steering_ratio * kDeg, "deg/(m/s^2)");
-  summary["sideslip_gradient"] =
-      scalar(-vehicle.mass * vehicle.lf / (vehicle.cr * length) * kDeg, "deg/(m/s^2)");
+  const RiseTiming timing = rise_timing(p, summary);
+  const double curvature = p.turn_sign() / p.positive("radius");
+  const CircleRun run{[v0, v1, timing](double t) {
+                        return smooth_ramp(t, timing.rise_start, timing.rise_end, v0, v1);
+                      },
+                      constant(curvature), timing.straight_time, timing.ramp_time, timing.duration};
+  const double length = vehicle.wheelbase();
+  summary["lateral_acceleration_start"] = scalar(v0 * v0 * std::abs(curvature), "m/s^2");
+  summary["lateral_acceleration_end"] = scalar(v1 * v1 * std::abs(curvature), "m/s^2");
+  add_gradient_summary(summary, vehicle, 0.0);
   summary["ackermann_steering_wheel_angle"] =
-      scalar(length * std::abs(run.curvature) * vehicle.steering_ratio * kDeg, "deg");
-  return record(p, circle_motion(vehicle, run), rig, vehicle.steering_ratio, duration,
+      scalar(length * std::abs(curvature) * vehicle.steering_ratio * kDeg, "deg");
+  return record(p, circle_motion(vehicle, run), rig, vehicle.steering_ratio, timing.duration,
                 std::move(summary));
 }
 
@@ -246,12 +300,52 @@ std::vector<ParamSpec> iso4138_params() {
       text_param("direction", "left", "'left' or 'right'"),
       number_param("start_speed", "km/h", 20.0, "speed of the turn-in and the first hold"),
       number_param("end_speed", "km/h", 85.0, "speed at the end of the rise"),
-      number_param("straight_time", "s", 2.0, "straight running before the turn-in"),
-      number_param("ramp_time", "s", 4.0, "curvature ramp from straight to the circle"),
-      number_param("hold_time", "s", 5.0, "steady circle at start_speed before the rise"),
-      number_param("rise_time", "s", 120.0, "slow, smooth speed rise from start to end speed"),
-      number_param("end_hold_time", "s", 5.0, "steady circle at end_speed after the rise"),
   };
+  append(params, rise_timing_params("start_speed", "end_speed", "speed"));
+  append(params, vehicle_params(SingleTrack{}));
+  append(params, car_rig_params(CarRigDefaults{}));
+  append(params, sensor_params(SensorDefaults{}));
+  return params;
+}
+
+SimulationResult run_iso4138_constant_speed(const ScenarioParams& p) {
+  const SingleTrack vehicle = vehicle_from(p);
+  const Rig rig = car_rig_from(p);
+  const double speed = p.positive("speed") * kKmh;
+  const double a0 = p.positive("start_lateral_acceleration");
+  const double a1 = p.positive("end_lateral_acceleration");
+  require_less(p, a0, a1,
+               "'start_lateral_acceleration' must be lower than 'end_lateral_acceleration'");
+  std::map<std::string, ScalarValue> summary;
+  const RiseTiming timing = rise_timing(p, summary);
+  const double k0 = p.turn_sign() * a0 / (speed * speed);
+  const double k1 = p.turn_sign() * a1 / (speed * speed);
+  const CircleRun run{constant(speed),
+                      [k0, k1, timing](double t) {
+                        return smooth_ramp(t, timing.rise_start, timing.rise_end, k0, k1);
+                      },
+                      timing.straight_time, timing.ramp_time, timing.duration};
+  summary["speed_cog"] = scalar(speed, "m/s");
+  summary["lateral_acceleration_start"] = scalar(a0, "m/s^2");
+  summary["lateral_acceleration_end"] = scalar(a1, "m/s^2");
+  summary["radius_start"] = scalar(1.0 / k0, "m");
+  summary["radius_end"] = scalar(1.0 / k1, "m");
+  add_gradient_summary(summary, vehicle, 1.0 / (speed * speed));
+  return record(p, circle_motion(vehicle, run), rig, vehicle.steering_ratio, timing.duration,
+                std::move(summary));
+}
+
+std::vector<ParamSpec> iso4138_constant_speed_params() {
+  std::vector<ParamSpec> params{
+      number_param("speed", "km/h", 100.0, "constant speed of the CoG"),
+      text_param("direction", "left", "'left' or 'right'"),
+      number_param("start_lateral_acceleration", "m/s^2", 0.3,
+                   "lateral acceleration of the turn-in and the first hold"),
+      number_param("end_lateral_acceleration", "m/s^2", 5.5,
+                   "lateral acceleration at the end of the rise"),
+  };
+  append(params,
+         rise_timing_params("start_lateral_acceleration", "end_lateral_acceleration", "curvature"));
   append(params, vehicle_params(SingleTrack{}));
   append(params, car_rig_params(CarRigDefaults{}));
   append(params, sensor_params(SensorDefaults{}));
@@ -332,6 +426,11 @@ std::vector<ScenarioEntry> car_scenarios() {
       {{"iso4138_constant_radius",
         "Hold a constant-radius circle while the speed rises slowly (ISO 4138)", iso4138_params()},
        run_iso4138});
+  table.push_back({{"iso4138_constant_speed",
+                    "Hold a constant speed while the curvature rises slowly, the radius "
+                    "decreasing (ISO 4138)",
+                    iso4138_constant_speed_params()},
+                   run_iso4138_constant_speed});
   table.push_back({{"iso7401_step_steer",
                     "Apply a steering step at constant speed (ISO 7401), single-track dynamics",
                     iso7401_params()},

@@ -93,7 +93,7 @@ struct SteadyTurn {
 void require_less(const ScenarioParams& p, double first, double second, std::string_view what);
 
 /// The car scenarios: steady_circle, app_note, seed_paper, iso4138_constant_radius,
-/// iso7401_step_steer.
+/// iso4138_constant_speed, iso7401_step_steer.
 [[nodiscard]] std::vector<ScenarioEntry> car_scenarios();
 /// un_r79_trailer.
 [[nodiscard]] ScenarioEntry trailer_scenario();
