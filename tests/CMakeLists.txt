@@ -98,6 +98,13 @@ endforeach()
 mathchan_test(vehicle_simulation_test SOURCES plugins/vehicle_simulation_test.cpp
               LIBS mathchan::vehicle)
 
+mathchan_test(channel_file_bad_input_test SOURCES bad_input/channel_file_bad_input_test.cpp)
+mathchan_test(expression_bad_input_test SOURCES bad_input/expression_bad_input_test.cpp)
+mathchan_test(script_bad_input_test SOURCES bad_input/script_bad_input_test.cpp)
+mathchan_test(cli_bad_input_test SOURCES bad_input/cli_bad_input_test.cpp)
+mathchan_test(output_safety_test SOURCES cli/output_safety_test.cpp)
+mathchan_test(sandbox_escape_test SOURCES lua/sandbox_escape_test.cpp)
+
 if(MATHCHAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

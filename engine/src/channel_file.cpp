@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +15,22 @@
 namespace mathchan {
 
 namespace {
+
+// At most 40 characters of `text` for a message, bytes outside printable ASCII as \xNN.
+std::string excerpt(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < kMax; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += fmt::format("\\x{:02x}", c);
+    }
+  }
+  if (text.size() > kMax) out += "...";
+  return out;
+}
 
 bool is_space(char c) { return c == ' ' || c == '\t'; }
 bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_'; }
@@ -44,7 +61,7 @@ class Line {
     skip_space();
     if (!is_ident_start(peek())) {
       fail(done() ? fmt::format("missing {}", what)
-                  : fmt::format("'{}' is not a valid {}", rest(), what),
+                  : fmt::format("'{}' is not a valid {}", excerpt(rest()), what),
            "a name of letters, digits and '_' that starts with a letter");
     }
     const std::size_t start = pos_;
@@ -72,8 +89,9 @@ class Line {
   void expect(char c, std::string_view expected) {
     skip_space();
     if (peek() != c) {
-      fail(done() ? fmt::format("missing '{}'", c) : fmt::format("unexpected '{}'", rest()),
-           expected);
+      fail(
+          done() ? fmt::format("missing '{}'", c) : fmt::format("unexpected '{}'", excerpt(rest())),
+          expected);
     }
     ++pos_;
   }
@@ -114,6 +132,10 @@ bool blank(std::string_view line) {
 }
 
 std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw FileError::CannotOpen(path, "it is a folder; name a channel file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError::CannotOpen(path, "no such file or not readable");
   std::ostringstream text;
@@ -187,7 +209,7 @@ ChannelFile parse_channel_file(std::string_view text, const std::string& path) {
       try {
         file.dialect = dialect_from_string(name);
       } catch (const UsageError&) {
-        throw FileError::Malformed(line.at(at), fmt::format("unknown dialect '{}'", name),
+        throw FileError::Malformed(line.at(at), fmt::format("unknown dialect '{}'", excerpt(name)),
                                    "'standard' or 'vbox'");
       }
       owner = Owner::kNone;
@@ -215,8 +237,8 @@ ChannelFile parse_channel_file(std::string_view text, const std::string& path) {
       const char* last = value.data() + value.size();
       if (first != last && *first == '+') ++first;
       const auto [ptr, ec] = std::from_chars(first, last, constant.value);
-      if (value.empty() || ec != std::errc() || ptr != last) {
-        throw FileError::Malformed(line.at(at), fmt::format("'{}' is not a number", value),
+      if (value.empty() || ec != std::errc() || ptr != last || !std::isfinite(constant.value)) {
+        throw FileError::Malformed(line.at(at), fmt::format("'{}' is not a number", excerpt(value)),
                                    "const name[unit] = number, e.g. const dx[m] = 1.25");
       }
       file.constants.push_back(std::move(constant));
@@ -230,7 +252,7 @@ ChannelFile parse_channel_file(std::string_view text, const std::string& path) {
       alias.channel = line.identifier("channel name");
       line.skip_space();
       if (!line.done())
-        line.fail(fmt::format("unexpected '{}'", line.rest()), "alias CODE = channel");
+        line.fail(fmt::format("unexpected '{}'", excerpt(line.rest())), "alias CODE = channel");
       file.aliases.push_back(std::move(alias));
       owner = Owner::kNone;
       seen_definition = true;

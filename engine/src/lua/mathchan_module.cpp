@@ -846,7 +846,7 @@ void push_param_value(lua_State* L, const ScriptParam& p, const std::string& tex
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used == 0 || used != text.size()) {
+      if (used == 0 || used != text.size() || !std::isfinite(value)) {
         throw UsageError(fmt::format("parameter '{}' ({}) must be a number{}, got '{}'", p.name,
                                      origin, p.unit.empty() ? "" : " in " + p.unit, text));
       }
