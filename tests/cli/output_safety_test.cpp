@@ -141,7 +141,9 @@ TEST_F(OutputSafety, FolderThatCannotBeWrittenIsAClearError) {
   // /proc/self takes no new files, whoever runs the test (root ignores permission bits).
   const auto r = run_cli({"-q", "run", script_, "--json", "/proc/self/report.json"});
   EXPECT_EQ(r.exit_code, 9);
-  EXPECT_EQ(r.err, "?");
+  EXPECT_EQ(r.err,
+            "mathchan: error: cannot write '/proc/self/report.json': No such file or "
+            "directory; nothing was written\n");
 }
 
 TEST_F(OutputSafety, MissingFolderIsAClearErrorAndCreatesNothing) {
@@ -156,6 +158,7 @@ TEST_F(OutputSafety, OutputOverTheScriptIsRefusedAndTheScriptKept) {
   const std::string before = read(script_);
   const auto r = run_cli({"-q", "run", script_, "--json", dir_ + "/./big.lua"});
   EXPECT_EQ(r.exit_code, 9);
-  EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "?");
+  EXPECT_EQ(r.err, "mathchan: error: refusing to write '" + dir_ +
+                       "/./big.lua': it is one of the inputs; choose another output path\n");
   EXPECT_EQ(read(script_), before);
 }
