@@ -74,6 +74,7 @@ add_library(mathchan_engine SHARED
   src/measure.cpp
   src/script.cpp
   src/lua/channel_binding.cpp
+  src/lua/library_limits.cpp
   src/lua/mathchan_module.cpp
   src/time_base.cpp
   src/units.cpp

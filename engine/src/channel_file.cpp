@@ -281,7 +281,8 @@ ChannelFile parse_channel_file(std::string_view text, const std::string& path) {
   return file;
 }
 
-std::vector<ChannelFile> load_channel_files(const std::vector<std::string>& paths) {
+std::vector<ChannelFile> load_channel_files(const std::vector<std::string>& paths,
+                                            const IncludeCheck& check) {
   std::vector<ChannelFile> out;
   std::set<std::string> done;
   std::vector<std::string> stack;
@@ -300,6 +301,7 @@ std::vector<ChannelFile> load_channel_files(const std::vector<std::string>& path
     stack.push_back(key);
     ChannelFile file = parse_channel_file(read_text(path), path);
     for (const auto& include : file.includes) {
+      if (check) check(include, path);
       try {
         load(include);
       } catch (const FileError& e) {

@@ -184,7 +184,9 @@ class Sandbox {
     const int loaded = luaL_loadbufferx(L, text.data(), text.size(), chunk.c_str(), "t");
     if (loaded != LUA_OK) {
       std::string message = lua_tostring(L, -1);
-      if (message.find("binary chunk") != std::string::npos) {
+      // Lua itself runs a binary chunk behind a "#" line, so that is refused the same way.
+      if (message.find("binary chunk") != std::string::npos ||
+          (text.starts_with("\n" LUA_SIGNATURE) && source.starts_with("#"))) {
         throw ScriptError(fmt::format(
             "{}: precompiled (binary) chunks are refused; share the script as Lua source text",
             host_.info.chunk_name));
@@ -201,6 +203,7 @@ class Sandbox {
  private:
   static int setup_libraries(lua_State* L) {
     open_sandbox(L);
+    lua::limit_library_functions(L);
     lua::open_mathchan_module(L);
     return 0;
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,9 +55,15 @@ struct ChannelFile {
 [[nodiscard]] MATHCHAN_API ChannelFile parse_channel_file(std::string_view text,
                                                           const std::string& path);
 
+/// Decides whether an include may be read: called with the included path and the path of the
+/// file that includes it before the include is opened; throws an Error to refuse it.
+using IncludeCheck =
+    std::function<void(const std::string& include, const std::string& included_from)>;
+
 /// Reads channel files and, recursively, their includes; returns every file once, includes
-/// before the files that include them. Throws FileError for a missing file or an include cycle.
+/// before the files that include them. Throws FileError for a missing file or an include cycle,
+/// and whatever `check` (if given) throws for an include it refuses.
 [[nodiscard]] MATHCHAN_API std::vector<ChannelFile> load_channel_files(
-    const std::vector<std::string>& paths);
+    const std::vector<std::string>& paths, const IncludeCheck& check = {});
 
 }  // namespace mathchan

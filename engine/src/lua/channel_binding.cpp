@@ -411,6 +411,18 @@ int channel_stat(lua_State* L) {
   const MeasureRow s = measure_in_window(L);
   const ChannelPtr& c = check_channel(L, 1);
   if (s.count == 0) {
+    const TimeBase& time = *c->time_base();
+    if (!lua_isnoneornil(L, 2) && !time.empty()) {
+      const TimeWindow w = check_window(L, 2);
+      std::size_t end = time.lower_index(w.to);
+      if (end < time.size() && time[end] == w.to) ++end;
+      if (time.lower_index(w.from) >= end) {
+        throw OperatorError(fmt::format(
+            "no samples of channel '{}' between {} s and {} s; choose a window inside {:.3f} to "
+            "{:.3f} s",
+            c->name(), w.from, w.to, time.front(), time.back()));
+      }
+    }
     throw OperatorError(fmt::format(
         "channel '{}' has no finite samples in the window; choose a window with data", c->name()));
   }

@@ -87,6 +87,22 @@ void require_writable(ScriptHost& h, const std::string& path) {
   }
 }
 
+// A channel file the script loads may include files in its own folder or below it, and files
+// named on the command line; nothing else.
+IncludeCheck include_check(const ScriptHost& h, const std::string& path) {
+  return [&h, folder = canonical(path).parent_path()](const std::string& include,
+                                                      const std::string& from) {
+    const auto relative = canonical(include).lexically_relative(folder);
+    const bool inside = !relative.empty() && *relative.begin() != "..";
+    if (inside || named(h.readable, include)) return;
+    throw ScriptError(fmt::format(
+        "the script may not read '{}' (included from '{}'): a channel file loaded by a script "
+        "may include only files in its own folder or below it, or files named on the command "
+        "line; move the file there or pass it with --set of an 'input' parameter",
+        include, from));
+  };
+}
+
 // ---- logs
 
 int log_gc(lua_State* L) {
@@ -196,7 +212,8 @@ int log_load_channels(lua_State* L) {
       lua_pop(L, 1);
     }
   }
-  Graph graph(host(L).registry, log, load_channel_files({path}), options);
+  Graph graph(host(L).registry, log, load_channel_files({path}, include_check(host(L), path)),
+              options);
   const std::vector<std::string> names = graph.definitions();
   const Dataset evaluated = graph.evaluate(names);
   lua_createtable(L, 0, static_cast<int>(names.size()));

@@ -98,6 +98,12 @@ void push_window(lua_State* L, double from, double to);
 /// The samples of `channel` with from <= t <= to, on a time base shared by equal slices.
 [[nodiscard]] ChannelPtr slice(ScriptHost& host, const ChannelPtr& channel, double from, double to);
 
+/// Wraps the library functions that can run long inside C (pattern matching, string.rep,
+/// table.move) so their worst-case work counts against the instruction budget, makes
+/// setmetatable refuse finalizers and xpcall skip its handler for the budget error (Lua runs
+/// both with the count hook off).
+void limit_library_functions(lua_State* L);
+
 /// Opens the `mathchan` module (as a global table).
 void open_mathchan_module(lua_State* L);
 
