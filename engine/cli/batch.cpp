@@ -65,6 +65,19 @@ int batch_exit_code(const BatchErrors& errors, bool any_check_failed) {
   return static_cast<int>(any_check_failed ? ExitCode::kCheckFailed : ExitCode::kOk);
 }
 
+nlohmann::json batch_summary_json(const BatchCounts& counts) {
+  const char* verdict = counts.errors > 0 ? "error" : counts.failed > 0 ? "fail" : "pass";
+  return {{"runs", counts.passed + counts.failed + counts.errors},
+          {"passed", counts.passed},
+          {"failed", counts.failed},
+          {"errors", counts.errors},
+          {"verdict", verdict}};
+}
+
+nlohmann::json batch_error_json(const BatchError& error) {
+  return {{"exit_code", error.exit_code}, {"message", error.message}};
+}
+
 void add_jobs_option(CLI::App& app, unsigned& jobs) {
   app.add_option("--jobs", jobs, "Logs processed at once (default: every core)")->type_name("N");
 }

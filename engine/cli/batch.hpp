@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "command.hpp"
 
 namespace mathchan::cli {
@@ -39,6 +41,20 @@ void print_batch_errors(std::ostream& err, const std::vector<std::string>& label
 /// A batch's exit code: the code of the first item (in input order) that failed with an error,
 /// otherwise 1 when a check failed, otherwise 0.
 [[nodiscard]] int batch_exit_code(const BatchErrors& errors, bool any_check_failed);
+
+/// How many runs of a batch passed, failed a check or stopped with an error.
+struct BatchCounts {
+  std::size_t passed = 0;
+  std::size_t failed = 0;
+  std::size_t errors = 0;
+};
+
+/// `{"runs", "passed", "failed", "errors", "verdict"}`; the verdict is "error" when a run
+/// errored, else "fail" when a check failed, else "pass".
+[[nodiscard]] nlohmann::json batch_summary_json(const BatchCounts& counts);
+
+/// `{"exit_code", "message"}` of one error.
+[[nodiscard]] nlohmann::json batch_error_json(const BatchError& error);
 
 /// Adds `--jobs N` (logs processed at once, 0 or absent = every core).
 void add_jobs_option(CLI::App& app, unsigned& jobs);

@@ -19,7 +19,49 @@ std::string with_unit(double value, const std::string& unit) {
   return unit.empty() ? format_number(value) : fmt::format("{} {}", format_number(value), unit);
 }
 
+nlohmann::json param_json(const ParamValue& value) {
+  if (const auto* n = std::get_if<double>(&value)) return *n;
+  const auto& text = std::get<std::string>(value);
+  if (text == "true") return true;
+  if (text == "false") return false;
+  return text;
+}
+
+nlohmann::json number_json(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  return v;
+}
+
 }  // namespace
+
+nlohmann::json script_report_json(const ScriptReport& report) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const auto& [name, value] : report.parameters) parameters[name] = param_json(value);
+  nlohmann::json values = nlohmann::json::object();
+  for (const auto& v : report.values) {
+    values[v.name] = {{"value", number_json(v.value)}, {"unit", v.unit}};
+  }
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& c : report.checks) {
+    checks.push_back({{"name", c.name},
+                      {"clause", c.clause},
+                      {"value", number_json(c.value)},
+                      {"limit", number_json(c.limit)},
+                      {"unit", c.unit},
+                      {"pass", c.pass}});
+  }
+  nlohmann::json tables = nlohmann::json::array();
+  for (const auto& t : report.tables) {
+    tables.push_back({{"title", t.title}, {"columns", t.columns}, {"rows", t.rows}});
+  }
+  return {{"script", report.script},
+          {"inputs", report.inputs},
+          {"parameters", parameters},
+          {"values", values},
+          {"checks", checks},
+          {"tables", tables},
+          {"verdict", report.passed() ? "pass" : "fail"}};
+}
 
 std::string key_values(const ScriptReport& report) {
   std::string values;
@@ -47,6 +89,7 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
   const ScriptReport report = run_script(script, registry, options);
   ScriptOutcome outcome;
   outcome.passed = report.passed();
+  outcome.json = script_report_json(report);
   for (const auto& c : report.checks) {
     ReportCheck check;
     check.name = c.name;

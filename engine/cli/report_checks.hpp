@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "mathchan/registry.hpp"
 #include "mathchan/report.hpp"
 #include "mathchan/script.hpp"
@@ -15,7 +17,12 @@ struct ScriptOutcome {
   std::vector<ReportCheck> checks;
   bool passed = true;
   std::string key_values;  ///< "R25-R5 = 0.55 m, ..." for the summary table
+  nlohmann::json json;     ///< the run as `mathchan run SCRIPT LOG --json` writes it
 };
+
+/// A script run as `mathchan run --json` writes it (docs/cli.md): script, inputs, parameters,
+/// values, checks, tables, verdict; a number that is not finite is null.
+[[nodiscard]] nlohmann::json script_report_json(const ScriptReport& report);
 
 /// The script's values as "name = value unit, ..." for a summary table.
 [[nodiscard]] std::string key_values(const ScriptReport& report);

@@ -2,6 +2,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "batch.hpp"
 #include "command.hpp"
@@ -29,6 +30,7 @@ struct ReportOptions {
   std::string title;
   std::string output;
   unsigned jobs = 0;
+  bool json = false;
 };
 
 // Channels a report plots by default: what the file holds, not what the reader derived.
@@ -102,6 +104,8 @@ Command report_command() {
             add_window_options(app, o->window);
             app.add_option("--title", o->title, "Title of the report");
             add_jobs_option(app, o->jobs);
+            app.add_flag("--json", o->json,
+                         "Print the summary as JSON (runs and summary) instead of the table");
             app.add_option("-o,--output", o->output, "Report to write")
                 ->required()
                 ->type_name("REPORT.html");
@@ -130,26 +134,49 @@ Command report_command() {
               if (!content.logs.empty()) write_report(content, o->output);
 
               std::vector<SummaryRow> summary;
-              bool any_failed = false;
+              nlohmann::json runs = nlohmann::json::array();
+              BatchCounts counts;
               for (std::size_t i = 0; i < results.size(); ++i) {
                 if (errors[i]) {
+                  ++counts.errors;
                   summary.push_back({files[i], 0, 0.0, "ERROR", first_line(errors[i]->message)});
+                  runs.push_back({{"file", files[i]},
+                                  {"error", batch_error_json(*errors[i])},
+                                  {"verdict", "error"}});
                   continue;
                 }
                 const auto& r = *results[i];
                 summary.push_back({r.section.name, r.samples, r.duration, r.section.verdict,
                                    r.outcome.key_values});
-                any_failed = any_failed || (!o->script.empty() && !r.outcome.passed);
-              }
-              if (!context.quiet) {
-                context.out << summary_table(summary, colour_on_stdout());
-                if (!content.logs.empty()) {
-                  context.err << fmt::format("mathchan: wrote {}\n", o->output);
-                } else {
-                  context.err << fmt::format("mathchan: no log could be read; {} was not written\n",
-                                             o->output);
+                nlohmann::json run{{"file", files[i]},
+                                   {"samples", r.samples},
+                                   {"duration", r.duration},
+                                   {"verdict", nullptr}};
+                if (!o->script.empty()) {
+                  run["verdict"] = r.outcome.passed ? "pass" : "fail";
+                  run["script"] = r.outcome.json;
                 }
+                runs.push_back(std::move(run));
+                (o->script.empty() || r.outcome.passed ? counts.passed : counts.failed) += 1;
               }
+              const bool written = !content.logs.empty();
+              if (o->json) {
+                context.out << nlohmann::json{{"report", written ? nlohmann::json(o->output)
+                                                                 : nlohmann::json()},
+                                              {"runs", runs},
+                                              {"summary", batch_summary_json(counts)}}
+                                   .dump(2)
+                            << '\n';
+              } else if (!context.quiet) {
+                context.out << summary_table(summary, colour_on_stdout());
+              }
+              if (!written) {
+                context.err << fmt::format("mathchan: no log could be read; {} was not written\n",
+                                           o->output);
+              } else if (!context.quiet) {
+                context.err << fmt::format("mathchan: wrote {}\n", o->output);
+              }
+              const bool any_failed = counts.failed > 0;
               return batch_exit_code(errors, any_failed);
             };
           }};

@@ -138,48 +138,6 @@ void print_human(std::ostream& out, const ScriptReport& report, bool colour) {
       << coloured_verdict(report.passed() ? "PASS" : "FAIL", report.passed(), colour) << '\n';
 }
 
-nlohmann::json to_json(const ParamValue& value) {
-  if (const auto* n = std::get_if<double>(&value)) return *n;
-  const auto& text = std::get<std::string>(value);
-  if (text == "true") return true;
-  if (text == "false") return false;
-  return text;
-}
-
-nlohmann::json number_json(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  return v;
-}
-
-nlohmann::json to_json(const ScriptReport& report) {
-  nlohmann::json parameters = nlohmann::json::object();
-  for (const auto& [name, value] : report.parameters) parameters[name] = to_json(value);
-  nlohmann::json values = nlohmann::json::object();
-  for (const auto& v : report.values) {
-    values[v.name] = {{"value", number_json(v.value)}, {"unit", v.unit}};
-  }
-  nlohmann::json checks = nlohmann::json::array();
-  for (const auto& c : report.checks) {
-    checks.push_back({{"name", c.name},
-                      {"clause", c.clause},
-                      {"value", number_json(c.value)},
-                      {"limit", number_json(c.limit)},
-                      {"unit", c.unit},
-                      {"pass", c.pass}});
-  }
-  nlohmann::json tables = nlohmann::json::array();
-  for (const auto& t : report.tables) {
-    tables.push_back({{"title", t.title}, {"columns", t.columns}, {"rows", t.rows}});
-  }
-  return {{"script", report.script},
-          {"inputs", report.inputs},
-          {"parameters", parameters},
-          {"values", values},
-          {"checks", checks},
-          {"tables", tables},
-          {"verdict", report.passed() ? "pass" : "fail"}};
-}
-
 std::string file_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
@@ -293,7 +251,7 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
     if (!json_to_stdout) print_human(printed, report, colour);
     BatchRun& run = runs[i];
     run.printed = printed.str();
-    run.json = to_json(report);
+    run.json = script_report_json(report);
     run.passed = report.passed();
     run.row.file = files[i];
     if (!report.logs.empty() && !report.logs.front()->empty()) {
@@ -308,22 +266,19 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
 
   nlohmann::json json_runs = nlohmann::json::array();
   std::vector<SummaryRow> rows;
-  std::size_t passed = 0;
-  std::size_t failed = 0;
-  std::size_t errored = 0;
+  BatchCounts counts;
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (errors[i]) {
-      ++errored;
-      json_runs.push_back(
-          {{"script", script},
-           {"inputs", {files[i]}},
-           {"error", {{"exit_code", errors[i]->exit_code}, {"message", errors[i]->message}}},
-           {"verdict", "error"}});
+      ++counts.errors;
+      json_runs.push_back({{"script", script},
+                           {"inputs", {files[i]}},
+                           {"error", batch_error_json(*errors[i])},
+                           {"verdict", "error"}});
       rows.push_back({files[i], 0, 0.0, "ERROR", first_line(errors[i]->message)});
       continue;
     }
     const BatchRun& run = runs[i];
-    (run.passed ? passed : failed) += 1;
+    (run.passed ? counts.passed : counts.failed) += 1;
     json_runs.push_back(run.json);
     rows.push_back(run.row);
     if (json_to_stdout) {
@@ -334,14 +289,7 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
     }
   }
   print_batch_errors(context.err, files, errors);
-  const std::string verdict = errored > 0 ? "error" : failed > 0 ? "fail" : "pass";
-  const nlohmann::json json{{"runs", json_runs},
-                            {"summary",
-                             {{"runs", files.size()},
-                              {"passed", passed},
-                              {"failed", failed},
-                              {"errors", errored},
-                              {"verdict", verdict}}}};
+  const nlohmann::json json{{"runs", json_runs}, {"summary", batch_summary_json(counts)}};
   if (json_to_stdout) {
     context.out << json.dump(2) << '\n';
   } else {
@@ -367,7 +315,7 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
       if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o.report);
     }
   }
-  return batch_exit_code(errors, failed > 0);
+  return batch_exit_code(errors, counts.failed > 0);
 }
 
 }  // namespace
@@ -439,7 +387,7 @@ Command run_command() {
           options.print = [&printed](const std::string& line) { printed << line << '\n'; };
           const ScriptReport report = run_script(script, context.registry, options);
           if (json_to_stdout) {
-            context.out << to_json(report).dump(2) << '\n';
+            context.out << script_report_json(report).dump(2) << '\n';
           } else {
             if (!context.quiet || o->json.empty()) {
               print_human(context.out, report, colour_on_stdout());
@@ -447,7 +395,7 @@ Command run_command() {
             if (!o->json.empty()) {
               std::vector<std::string> inputs = logs;
               inputs.push_back(script);
-              write_json(o->json, to_json(report), inputs);
+              write_json(o->json, script_report_json(report), inputs);
             }
           }
           if (!o->report.empty()) {

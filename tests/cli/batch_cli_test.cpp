@@ -143,3 +143,26 @@ TEST(BatchCli, ABrokenLogIsNamedAndTheOtherLogsAreStillReportedAndMeasured) {
   EXPECT_THAT(measure.err, HasSubstr("mathchan: error: " + broken));
   EXPECT_EQ(nlohmann::json::parse(measure.out).at("logs").size(), logs.size() - 1);
 }
+
+TEST(BatchCli, ReportJsonHoldsTheSameRunsAsRunAndASummary) {
+  std::vector<std::string> logs;
+  const std::string dir = make_folder(logs);
+  const auto script = mathchan::test::write_speed_script(dir + "/speed.lua");
+  const auto r = run_cli({"report", dir + "/logs", "--script", script, "--json", "--jobs", "2",
+                          "-o", dir + "/all.html"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json.at("report"), dir + "/all.html");
+  const auto& runs = json.at("runs");
+  ASSERT_EQ(runs.size(), logs.size());
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    EXPECT_EQ(runs[i].at("file"), logs[i]);
+    EXPECT_EQ(runs[i].at("samples"), 1201);                     // 12 s at 100 Hz
+    EXPECT_EQ(runs[i].at("verdict"), i < 5 ? "pass" : "fail");  // 26 + 3 i km/h, limit 40
+    const auto alone = run_cli({"run", script, logs[i], "--json", "-"});
+    EXPECT_EQ(runs[i].at("script"), nlohmann::json::parse(alone.out)) << logs[i];
+  }
+  EXPECT_EQ(json.at("summary"),
+            (nlohmann::json{
+                {"runs", 8}, {"passed", 5}, {"failed", 3}, {"errors", 0}, {"verdict", "fail"}}));
+}
