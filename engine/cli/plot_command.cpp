@@ -164,7 +164,8 @@ Command plot_command() {
           } else {
             std::vector<PlotSeries> curves;
             for (const auto& name : names) {
-              for (auto& session : sessions) {
+              for (std::size_t l = 0; l < sessions.size(); ++l) {
+                auto& session = sessions[l];
                 const ChannelPtr y = session->channel(name);
                 ChannelPtr x;
                 if (o->x == "distance") {
@@ -172,7 +173,9 @@ Command plot_command() {
                 } else if (o->x != "time") {
                   x = session->channel(o->x);
                 }
-                curves.push_back({y, x, label(*session, *y)});
+                // With several logs each log keeps its colour in every panel.
+                curves.push_back({y, x, label(*session, *y),
+                                  several ? std::optional<std::size_t>(l) : std::nullopt});
               }
             }
             plot_series(curves, o->output, options);

@@ -66,7 +66,8 @@ std::string with_unit(double v, const std::string& unit) {
 
 void print_help(std::ostream& out, const ScriptInfo& info) {
   out << "Usage: mathchan run " << info.path
-      << " [LOG...] [--set key=value ...] [--json OUT] [--report OUT.html]\n\n";
+      << " [LOG...] [--each] [--jobs N] [--set key=value ...] [--json OUT] [--report OUT.html]"
+         "\n\n";
   out << info.header;
   if (!info.header.empty()) out << '\n';
   if (info.params.empty()) {

@@ -94,6 +94,7 @@ struct Series {
   std::string label;
   std::vector<double> x;
   std::vector<double> y;
+  std::size_t colour = 0;  ///< index into the series colours
 };
 
 struct Panel {
@@ -149,11 +150,11 @@ void draw_points(const Series& s) {
   if (!x.empty()) plpoin(static_cast<PLINT>(x.size()), x.data(), y.data(), 1);
 }
 
-void draw_legend(const std::vector<Series>& series, std::size_t first_colour, Style style) {
+void draw_legend(const std::vector<Series>& series, Style style) {
   const auto n = series.size();
   std::vector<PLINT> opts(n, style == Style::kLines ? PL_LEGEND_LINE : PL_LEGEND_SYMBOL);
   std::vector<PLINT> colours(n);
-  for (std::size_t i = 0; i < n; ++i) colours[i] = series_colour(first_colour + i);
+  for (std::size_t i = 0; i < n; ++i) colours[i] = series_colour(series[i].colour);
   std::vector<const char*> texts(n);
   for (std::size_t i = 0; i < n; ++i) texts[i] = series[i].label.c_str();
   std::vector<PLINT> zeros(n, 0);
@@ -263,7 +264,6 @@ void render(const Figure& figure, const std::string& path, const PlotOptions& op
     const double gap = 0.03;
     const auto n = static_cast<double>(figure.panels.size());
     const double height = (top - bottom - gap * (n - 1.0)) / n;
-    std::size_t colour = 0;
     for (std::size_t p = 0; p < figure.panels.size(); ++p) {
       const Panel& panel = figure.panels[p];
       Range y_range;
@@ -292,7 +292,7 @@ void render(const Figure& figure, const std::string& path, const PlotOptions& op
       if (p == 0 && !options.title.empty()) plmtex("t", 1.5, 0.5, 0.5, options.title.c_str());
       plwidth(1.5);
       for (std::size_t s = 0; s < panel.series.size(); ++s) {
-        plcol0(series_colour(colour + s));
+        plcol0(series_colour(panel.series[s].colour));
         if (figure.style == Style::kLines) {
           draw_lines(panel.series[s]);
         } else {
@@ -301,8 +301,7 @@ void render(const Figure& figure, const std::string& path, const PlotOptions& op
       }
       plwidth(1.0);
       plcol0(kGridColour);
-      draw_legend(panel.series, colour, figure.style);
-      colour += panel.series.size();
+      draw_legend(panel.series, figure.style);
     }
     plend1();
   }
@@ -386,6 +385,7 @@ void plot_series(const std::vector<PlotSeries>& curves, const std::string& path,
     }
     Series s = series_against(xs, *curve.y, w);
     if (!curve.label.empty()) s.label = curve.label;
+    s.colour = curve.colour.value_or(series.size());
     series.push_back(std::move(s));
     units.push_back(curve.y->unit());
   }
@@ -403,7 +403,7 @@ void plot_time_series(const std::vector<ChannelPtr>& channels, const std::string
                       const PlotOptions& options) {
   require_channels(channels);
   std::vector<PlotSeries> curves;
-  for (const auto& c : channels) curves.push_back({c, nullptr, ""});
+  for (const auto& c : channels) curves.push_back({c, nullptr, "", std::nullopt});
   plot_series(curves, path, options);
 }
 
@@ -412,7 +412,7 @@ void plot_xy(const ChannelPtr& x, const std::vector<ChannelPtr>& channels, const
   require_channels(channels);
   if (!x) throw UsageError("no channel for the x axis; name one with --x");
   std::vector<PlotSeries> curves;
-  for (const auto& c : channels) curves.push_back({c, x, ""});
+  for (const auto& c : channels) curves.push_back({c, x, "", std::nullopt});
   plot_series(curves, path, options);
 }
 
@@ -449,6 +449,7 @@ void plot_tracks(const std::vector<PlotTrack>& tracks, const std::string& path,
     const double cos_lat0 = std::cos(origin->first * kRad);
     Series s;
     s.label = track.label.empty() ? "track" : track.label;
+    s.colour = series.size();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = w.begin; i < w.end; ++i) {
       const bool valid = valid_at(lat, lon, i);

@@ -106,6 +106,16 @@ TEST(PlotCli, SeveralLogsOverlayTheSameChannelsWithTheFileInTheLegend) {
   EXPECT_THAT(texts, Contains("right.vbo: velocity [km/h]"));
   EXPECT_THAT(texts, Contains("left.vbo: YawRate [deg/s]"));
   EXPECT_THAT(texts, Contains("right.vbo: YawRate [deg/s]"));
+  // Each log keeps its colour in both panels, and the two logs differ.
+  const auto fill_of = [&](const std::string& text) {
+    for (const auto& element : mathchan::test::svg_text_elements(out)) {
+      if (element.text == text) return element.fill;
+    }
+    return std::string("missing");
+  };
+  EXPECT_EQ(fill_of("left.vbo: velocity [km/h]"), fill_of("left.vbo: YawRate [deg/s]"));
+  EXPECT_EQ(fill_of("right.vbo: velocity [km/h]"), fill_of("right.vbo: YawRate [deg/s]"));
+  EXPECT_NE(fill_of("left.vbo: velocity [km/h]"), fill_of("right.vbo: velocity [km/h]"));
   // One axis per unit, shared by both logs.
   EXPECT_EQ(std::count(texts.begin(), texts.end(), "km/h"), 1);
   EXPECT_EQ(std::count(texts.begin(), texts.end(), "deg/s"), 1);

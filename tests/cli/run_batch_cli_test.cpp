@@ -94,7 +94,7 @@ TEST_F(RunBatchCli, FolderGivesTheSameRunsAsOneByOneInNameOrder) {
     EXPECT_EQ(runs[i].at("inputs"), nlohmann::json::array({log.file}));
     // The verdict and the growth the simulator built in (ground truth).
     EXPECT_EQ(runs[i].at("verdict"), log.growth <= kLimit ? "pass" : "fail") << log.file;
-    EXPECT_NEAR(runs[i].at("values").at("delta_R").at("value").get<double>(), log.growth, 0.1)
+    EXPECT_NEAR(runs[i].at("values").at("delta_R").at("value").get<double>(), log.growth, 0.05)
         << log.file;
     const auto alone = run_cli({"run", r79_script(), log.file, "--json", "-"});
     EXPECT_EQ(alone.exit_code, log.growth <= kLimit ? 0 : 1) << alone.err;

@@ -75,14 +75,24 @@ ImageFacts inspect_svg(const std::string& path) {
 }
 
 std::vector<std::string> svg_texts(const std::string& path) {
-  const std::string svg = read_file(path);
   std::vector<std::string> texts;
-  static const std::regex kText(R"(<text\b[^>]*>([\s\S]*?)</text>)");
+  for (auto& element : svg_text_elements(path)) texts.push_back(std::move(element.text));
+  return texts;
+}
+
+std::vector<SvgText> svg_text_elements(const std::string& path) {
+  const std::string svg = read_file(path);
+  std::vector<SvgText> texts;
+  static const std::regex kText(R"(<text\b([^>]*)>([\s\S]*?)</text>)");
+  static const std::regex kFill(R"re(\bfill="([^"]*)")re");
   static const std::regex kTag(R"(<[^>]*>)");
   static const std::regex kReference(R"(&#(x?)([0-9A-Fa-f]+);)");
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), kText); it != std::sregex_iterator();
        ++it) {
-    const std::string inner = std::regex_replace((*it)[1].str(), kTag, "");
+    const std::string inner = std::regex_replace((*it)[2].str(), kTag, "");
+    const std::string attributes = (*it)[1].str();
+    std::smatch fill;
+    std::regex_search(attributes, fill, kFill);
     std::string decoded;
     std::size_t at = 0;
     for (auto ref = std::sregex_iterator(inner.begin(), inner.end(), kReference);
@@ -93,7 +103,7 @@ std::vector<std::string> svg_texts(const std::string& path) {
       at = static_cast<std::size_t>(ref->position() + ref->length());
     }
     decoded += inner.substr(at);
-    texts.push_back(decoded);
+    texts.push_back({decoded, fill.empty() ? "" : fill[1].str()});
   }
   return texts;
 }

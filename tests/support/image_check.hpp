@@ -21,7 +21,15 @@ struct ImageFacts {
 /// Checks an SVG's root element and counts its drawing elements.
 [[nodiscard]] ImageFacts inspect_svg(const std::string& path);
 
-/// The texts of an SVG's <text> elements (character references decoded), in document order.
+/// An SVG <text> element: its text (character references decoded) and its fill colour.
+struct SvgText {
+  std::string text;
+  std::string fill;  ///< e.g. "#1F77B4"; "" when the element has none
+};
+
+/// The <text> elements of an SVG, in document order.
+[[nodiscard]] std::vector<SvgText> svg_text_elements(const std::string& path);
+/// Only their texts.
 [[nodiscard]] std::vector<std::string> svg_texts(const std::string& path);
 
 }  // namespace mathchan::test

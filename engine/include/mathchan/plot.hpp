@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,11 +49,13 @@ MATHCHAN_API void plot_track(const ChannelPtr& latitude_deg, const ChannelPtr& l
                              const std::string& path, const PlotOptions& options = {});
 
 /// One curve of an overlay: `y` against time (`x` null) or against `x` (same time base as `y`),
-/// named `label` in the legend ("" = "name [unit]").
+/// named `label` in the legend ("" = "name [unit]"). Curves with the same `colour` (an index
+/// into the palette, e.g. the log's) share their colour; without one each curve gets the next.
 struct PlotSeries {
   ChannelPtr y;
   ChannelPtr x;
   std::string label;
+  std::optional<std::size_t> colour;
 };
 
 /// Plots curves from one or several logs (e.g. the same channel of every run), one panel per
