@@ -2,12 +2,15 @@
 #include <cmath>
 #include <memory>
 #include <ostream>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "input_files.hpp"
 #include "mathchan/log_io.hpp"
 
 namespace mathchan::cli {
@@ -164,25 +167,42 @@ Command info_command() {
             auto files = std::make_shared<std::vector<std::string>>();
             auto json = std::make_shared<bool>(false);
             auto producer = std::make_shared<std::string>();
-            app.add_option("FILE", *files, "Logs to describe (.vbo, .csv)")->required();
+            auto jobs = std::make_shared<unsigned>(0);
+            app.add_option("FILE", *files, "Logs, folders or patterns to describe (.vbo, .csv)")
+                ->required();
             app.add_flag("--json", *json, "Print one JSON object per file, in a JSON array");
             app.add_option("--producer", *producer,
                            "Read with this producer profile (vbox, racebox, racechrono, aim, "
                            "harrys, generic)");
-            return [files, json, producer, &context]() {
-              nlohmann::json all = nlohmann::json::array();
-              for (const auto& file : *files) {
+            add_jobs_option(app, *jobs);
+            return [files, json, producer, jobs, &context]() {
+              const auto inputs = expand_inputs(*files);
+              std::vector<std::string> texts(inputs.size());
+              std::vector<nlohmann::json> objects(inputs.size());
+              const BatchErrors errors = run_batch(context, inputs, *jobs, [&](std::size_t i) {
                 ReadOptions options;
                 options.producer = *producer;
-                const Dataset dataset = read_log(file, options);
+                const Dataset dataset = read_log(inputs[i], options);
                 if (*json) {
-                  all.push_back(to_json(dataset));
+                  objects[i] = to_json(dataset);
                 } else {
-                  print_text(dataset, context.out);
+                  std::ostringstream text;
+                  print_text(dataset, text);
+                  texts[i] = text.str();
+                }
+              });
+              nlohmann::json all = nlohmann::json::array();
+              for (std::size_t i = 0; i < inputs.size(); ++i) {
+                if (errors[i]) continue;
+                if (*json) {
+                  all.push_back(std::move(objects[i]));
+                } else {
+                  context.out << texts[i];
                 }
               }
               if (*json) context.out << all.dump(2) << '\n';
-              return 0;
+              print_batch_errors(context.err, inputs, errors);
+              return batch_exit_code(errors, false);
             };
           }};
 }

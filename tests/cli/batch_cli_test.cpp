@@ -166,3 +166,22 @@ TEST(BatchCli, ReportJsonHoldsTheSameRunsAsRunAndASummary) {
             (nlohmann::json{
                 {"runs", 8}, {"passed", 5}, {"failed", 3}, {"errors", 0}, {"verdict", "fail"}}));
 }
+
+TEST(BatchCli, InfoDescribesAFolderInOrderAndNamesTheLogItCannotRead) {
+  std::vector<std::string> logs;
+  const std::string dir = make_folder(logs);
+  const std::string broken = dir + "/logs/run02.vbo";
+  std::ofstream(broken, std::ios::trunc) << "not a log\n";
+  const auto r = run_cli({"info", dir + "/logs", "--json", "--jobs", "2"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_THAT(r.err, HasSubstr("mathchan: error: " + broken));
+  const auto described = nlohmann::json::parse(r.out);
+  ASSERT_EQ(described.size(), logs.size() - 1);
+  std::size_t next = 0;
+  for (const auto& log : logs) {
+    if (log == broken) continue;
+    EXPECT_EQ(described[next].at("file"), log);
+    EXPECT_EQ(described[next].at("samples"), 1201);  // 12 s at 100 Hz
+    ++next;
+  }
+}

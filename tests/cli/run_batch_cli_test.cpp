@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "mathchan/report.hpp"
+#include "support/browser_check.hpp"
 #include "support/run_cli.hpp"
 #include "support/sim_logs.hpp"
 #include "support/test_paths.hpp"
@@ -219,4 +221,27 @@ TEST_F(RunBatchCli, VerdictsAreColouredOnlyOnATerminalWithoutNoColor) {
   const auto no_colour = run_cli_on_terminal(args, true, {"NO_COLOR=1"});
   EXPECT_THAT(no_colour.err, HasSubstr("PASS"));
   EXPECT_THAT(no_colour.err, Not(HasSubstr("\x1b[3")));
+}
+
+TEST_F(RunBatchCli, ReportOfABatchHoldsEveryRunAndPassesTheBrowserTest) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  const std::string out = dir + "/batch.html";
+  const auto r = run_cli(
+      {"run", r79_script(), *dir_ + "/logs/trailer0[123].vbo", "--jobs", "2", "--report", out});
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // trailer02 grows 0.95 m
+  EXPECT_THAT(r.err, HasSubstr("mathchan: wrote " + out));
+  const auto seen = mathchan::test::check_report_in_browser(out, dir + "/shot.png");
+  EXPECT_EQ(seen.at("consoleErrors").size(), 0U) << seen.at("consoleErrors").dump();
+  EXPECT_EQ(seen.at("pageErrors").size(), 0U) << seen.at("pageErrors").dump();
+  EXPECT_EQ(seen.at("requests").size(), 0U);
+  // One section per run, in input order, each with its own verdict.
+  EXPECT_EQ(seen.at("verdicts"), nlohmann::json::array({"PASS", "FAIL", "PASS"}));
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_THAT(seen.at("hashes"), ::testing::Contains(mathchan::sha256_of_file((*logs_)[i].file)));
+  }
+  EXPECT_THAT(seen.at("hashes"), ::testing::Contains(mathchan::sha256_of_file(r79_script())));
+  ASSERT_EQ(seen.at("logs").size(), 3U) << seen.dump();
+  for (const auto& log : seen.at("logs")) EXPECT_GT(log.at("plots").get<int>(), 0) << log.dump();
+  ASSERT_FALSE(seen.at("inkedPixels").empty());
+  for (const auto& inked : seen.at("inkedPixels")) EXPECT_GT(inked.get<int>(), 500);
 }
