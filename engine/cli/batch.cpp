@@ -56,6 +56,18 @@ void print_batch_errors(std::ostream& err, const std::vector<std::string>& label
   }
 }
 
+void print_log_warnings(const Context& context, const std::string& file,
+                        const std::vector<std::string>& warnings) {
+  if (context.quiet) return;
+  for (const auto& warning : warnings) {
+    if (warning.find(file) == std::string::npos) {
+      context.err << fmt::format("mathchan: warning: {}: {}\n", file, warning);
+    } else {
+      context.err << fmt::format("mathchan: warning: {}\n", warning);
+    }
+  }
+}
+
 std::string first_line(const std::string& message) { return message.substr(0, message.find('\n')); }
 
 int batch_exit_code(const BatchErrors& errors, bool any_check_failed) {

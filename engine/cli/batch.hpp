@@ -35,6 +35,11 @@ using BatchErrors = std::vector<std::optional<BatchError>>;
 void print_batch_errors(std::ostream& err, const std::vector<std::string>& labels,
                         const BatchErrors& errors);
 
+/// Prints "mathchan: warning: FILE: warning" for each warning about one log (the file is not
+/// repeated when the warning names it already), unless --quiet.
+void print_log_warnings(const Context& context, const std::string& file,
+                        const std::vector<std::string>& warnings);
+
 /// The first line of an error's message, for a summary table.
 [[nodiscard]] std::string first_line(const std::string& message);
 

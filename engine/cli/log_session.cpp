@@ -18,6 +18,7 @@ LogSession::LogSession(const Registry& registry, const std::string& path,
     : path_(path) {
   for (const auto& file : channels.files) channel_paths_.push_back(file.path);
   Dataset log = read_log(path);
+  reader_warnings_ = log.metadata().warnings;
   graph_ = std::make_unique<Graph>(registry, std::move(log), channels.files);
 }
 
@@ -32,6 +33,12 @@ ChannelPtr LogSession::condition(const std::string& expression) {
   const std::string name = fmt::format("where_condition_{}", ++conditions_);
   graph_->set_definition(name, expression);
   return graph_->channel(name);
+}
+
+std::vector<std::string> LogSession::warnings() const {
+  std::vector<std::string> all = reader_warnings_;
+  for (const auto& warning : graph_->warnings()) all.push_back(warning);
+  return all;
 }
 
 std::vector<ProvenanceEntry> LogSession::provenance() const {

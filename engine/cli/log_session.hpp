@@ -36,12 +36,16 @@ class LogSession {
   /// A condition (an expression, e.g. "velocity > 20 && sats_count >= 6") as a 0/1 channel.
   /// Throws ExpressionError pointing into the condition text.
   [[nodiscard]] ChannelPtr condition(const std::string& expression);
+  /// What the reader noticed and repaired in the log, then the graph's unit warnings so far
+  /// (more may come as channels are evaluated).
+  [[nodiscard]] std::vector<std::string> warnings() const;
   /// The log's and the channel files' SHA-256, for a report's provenance.
   [[nodiscard]] std::vector<ProvenanceEntry> provenance() const;
 
  private:
   std::string path_;
   std::vector<std::string> channel_paths_;
+  std::vector<std::string> reader_warnings_;
   std::unique_ptr<Graph> graph_;
   std::unique_ptr<Dataset> evaluated_;
   int conditions_ = 0;

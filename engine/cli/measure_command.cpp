@@ -37,15 +37,17 @@ struct MeasureResult {
   std::string file;
   SelectedWindow window;
   std::vector<MeasureRow> rows;
+  std::vector<std::string> warnings;
 };
 
 MeasureResult measure_one(const Context& context, const std::string& file,
                           const ChannelSet& channel_set, const MeasureOptions& o) {
   LogSession session(context.registry, file, channel_set);
   std::vector<ChannelPtr> channels = selected_channels(session, o.channels);
-  MeasureResult result{file, select_window(context.registry, session, channels, o.window), {}};
+  MeasureResult result{file, select_window(context.registry, session, channels, o.window), {}, {}};
   result.rows = measure_channels(context.registry, channels, result.window.from, result.window.to,
                                  result.window.mask);
+  result.warnings = session.warnings();
   return result;
 }
 
@@ -75,6 +77,9 @@ Command measure_command() {
               const BatchErrors errors = run_batch(context, files, o->jobs, [&](std::size_t i) {
                 results[i] = measure_one(context, files[i], channel_set, *o);
               });
+              for (const auto& r : results) {
+                if (r) print_log_warnings(context, r->file, r->warnings);
+              }
               if (std::none_of(results.begin(), results.end(),
                                [](const auto& r) { return r.has_value(); })) {
                 print_batch_errors(context.err, files, errors);

@@ -180,6 +180,9 @@ Command plot_command() {
             }
             plot_series(curves, o->output, options);
           }
+          for (const auto& session : sessions) {
+            print_log_warnings(context, session->path(), session->warnings());
+          }
           if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o->output);
           return 0;
         };

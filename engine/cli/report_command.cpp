@@ -116,6 +116,9 @@ Command report_command() {
               const BatchErrors errors = run_batch(context, files, o->jobs, [&](std::size_t i) {
                 results[i] = process(context, files[i], channel_set, *o);
               });
+              for (const auto& r : results) {
+                if (r) print_log_warnings(context, r->section.name, r->session->warnings());
+              }
               print_batch_errors(context.err, files, errors);
 
               ReportContent content;

@@ -152,3 +152,18 @@ TEST(MeasureCli, EmptyWindowIsAUsageError) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--from 9 is not before --to 3"));
 }
+
+TEST(MeasureCli, WhatTheReaderRepairedIsAWarningOnStderrUnlessQuiet) {
+  MATHCHAN_REQUIRE_SHARED(mathchan::test::shared_dir());
+  // The VB3i file names 'SteeringWh' twice; the reader renames the second one.
+  const std::string log =
+      *mathchan::test::shared_dir() + "/data/vbo/lumbrer_VB3i_IMU_CAN_Example_File.VBO";
+  const auto r = run_cli({"measure", log, "--channels", "SteeringWh_2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("mathchan: warning: " + log));
+  EXPECT_THAT(r.err, HasSubstr("repeats the name of column 44; it is called 'SteeringWh_2'"));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("warning")));
+  const auto quiet = run_cli({"-q", "measure", log, "--channels", "SteeringWh_2"});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
