@@ -72,6 +72,28 @@ std::string key_values(const ScriptReport& report) {
   return values;
 }
 
+void check_script_settings(const Registry& registry, const std::string& script,
+                           const std::vector<std::string>& set) {
+  if (set.empty()) return;
+  const ScriptInfo info = describe_script(script, registry);
+  std::vector<std::string> names;
+  for (const auto& p : info.params) names.push_back(p.name);
+  for (const auto& item : set) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw UsageError(
+          fmt::format("--set '{}' is not KEY=VALUE; write e.g. --set radius=25", item));
+    }
+    const std::string key = item.substr(0, eq);
+    if (std::find(names.begin(), names.end(), key) == names.end()) {
+      throw UsageError(
+          fmt::format("script '{}' has no parameter '{}'{}; 'mathchan run {} --help' "
+                      "lists them",
+                      script, key, did_you_mean(nearest_names(key, names)), script));
+    }
+  }
+}
+
 ScriptOutcome run_checks(const Registry& registry, const std::string& script,
                          const std::string& log, const std::vector<std::string>& set) {
   ScriptOptions options;

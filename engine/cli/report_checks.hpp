@@ -27,6 +27,12 @@ struct ScriptOutcome {
 /// The script's values as "name = value unit, ..." for a summary table.
 [[nodiscard]] std::string key_values(const ScriptReport& report);
 
+/// Checks once, before a batch runs `script` on many logs, that every `--set` item is
+/// "key=value" and names a parameter the script declares (UsageError with the nearest names), so
+/// a typo stops the batch instead of failing every run.
+void check_script_settings(const Registry& registry, const std::string& script,
+                           const std::vector<std::string>& set);
+
 /// Runs `script` on `log` in the sandbox with `--set` values ("key=value"); ScriptError etc.
 /// propagate with their exit codes.
 [[nodiscard]] ScriptOutcome run_checks(const Registry& registry, const std::string& script,

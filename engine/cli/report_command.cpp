@@ -112,6 +112,7 @@ Command report_command() {
             return [o, &context]() {
               const auto files = expand_inputs(o->logs);
               const ChannelSet channel_set = load_channel_set(o->channel_files);
+              if (!o->script.empty()) check_script_settings(context.registry, o->script, o->set);
               std::vector<std::optional<LogResult>> results(files.size());
               const BatchErrors errors = run_batch(context, files, o->jobs, [&](std::size_t i) {
                 results[i] = process(context, files[i], channel_set, *o);

@@ -375,6 +375,8 @@ Command run_command() {
           const std::vector<std::string> logs(o->positional.begin() + 1, o->positional.end());
           const bool batch = o->each || std::any_of(logs.begin(), logs.end(), names_several);
           if (batch) {
+            (void)parse_set(o->set);
+            check_script_settings(context.registry, script, o->set);
             const auto files = expand_inputs(logs);
             if (files.empty()) {
               throw UsageError(

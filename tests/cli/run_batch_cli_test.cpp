@@ -245,3 +245,21 @@ TEST_F(RunBatchCli, ReportOfABatchHoldsEveryRunAndPassesTheBrowserTest) {
   ASSERT_FALSE(seen.at("inkedPixels").empty());
   for (const auto& inked : seen.at("inkedPixels")) EXPECT_GT(inked.get<int>(), 500);
 }
+
+TEST_F(RunBatchCli, AMisspeltParameterStopsTheBatchWithOneError) {
+  for (const std::string command : {"run", "report"}) {
+    std::vector<std::string> args{command};
+    if (command == "run") {
+      args.insert(args.end(), {r79_script(), *dir_ + "/logs"});
+    } else {
+      args.insert(args.end(), {*dir_ + "/logs", "--script", r79_script(), "-o",
+                               mathchan::test::make_temp_dir() + "/r.html"});
+    }
+    args.insert(args.end(), {"--set", "max_growht=0.8"});
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_EQ(r.out, "") << command;
+    EXPECT_EQ(lines_of(r.err).size(), 1U) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("has no parameter 'max_growht' (did you mean 'max_growth'?)"));
+  }
+}
