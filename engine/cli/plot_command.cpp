@@ -1,6 +1,8 @@
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -144,13 +146,19 @@ Command plot_command() {
           options.to = o->to;
           options.inputs = logs;
           for (const auto& f : o->channel_files) options.inputs.push_back(f);
-          // With several logs every legend entry starts with the log's file name.
+          // With several logs the legend names the log's file: alone when the channel has its
+          // panel to itself (the axis then names the channel), else before the channel.
+          std::map<std::string, std::set<std::string>> names_of_unit;
+          for (const auto& name : names) {
+            names_of_unit[sessions.front()->channel(name)->unit()].insert(name);
+          }
           const auto label = [&](const LogSession& session, const Channel& channel) {
             if (!several) return std::string();
-            const std::string name = std::filesystem::path(session.path()).filename().string();
+            const std::string file = std::filesystem::path(session.path()).filename().string();
+            if (names_of_unit[channel.unit()].size() == 1) return file;
             return channel.unit().empty()
-                       ? fmt::format("{}: {}", name, channel.name())
-                       : fmt::format("{}: {} [{}]", name, channel.name(), channel.unit());
+                       ? fmt::format("{}: {}", file, channel.name())
+                       : fmt::format("{}: {} [{}]", file, channel.name(), channel.unit());
           };
           if (o->track) {
             std::vector<PlotTrack> tracks;

@@ -95,6 +95,7 @@ struct Series {
   std::vector<double> x;
   std::vector<double> y;
   std::size_t colour = 0;  ///< index into the series colours
+  std::string channel;     ///< the plotted channel's name ("" for a track)
 };
 
 struct Panel {
@@ -105,6 +106,17 @@ struct Panel {
 enum class Style { kLines, kPoints };
 
 std::string unit_label(const std::string& unit) { return unit.empty() ? "value" : unit; }
+
+// The y axis names the unit, or "channel [unit]" when every curve of the panel is the same
+// channel (e.g. one channel of several logs).
+std::string axis_label(const Panel& panel) {
+  const std::string& channel = panel.series.front().channel;
+  const bool one_channel =
+      !channel.empty() && std::all_of(panel.series.begin(), panel.series.end(),
+                                      [&](const Series& s) { return s.channel == channel; });
+  if (!one_channel) return unit_label(panel.unit);
+  return panel.unit.empty() ? channel : fmt::format("{} [{}]", channel, panel.unit);
+}
 
 std::vector<Panel> panels_by_unit(const std::vector<Series>& series,
                                   const std::vector<std::string>& units) {
@@ -287,7 +299,7 @@ void render(const Figure& figure, const std::string& path, const PlotOptions& op
       const bool last = p + 1 == figure.panels.size();
       plbox(last ? "bcgnst" : "bcgst", 0.0, 0, "bcgnstv", 0.0, 0);
       plwidth(1.0);
-      plmtex("l", 5.0, 0.5, 0.5, unit_label(panel.unit).c_str());
+      plmtex("l", 5.0, 0.5, 0.5, axis_label(panel).c_str());
       if (last) plmtex("b", 3.0, 0.5, 0.5, figure.x_label.c_str());
       if (p == 0 && !options.title.empty()) plmtex("t", 1.5, 0.5, 0.5, options.title.c_str());
       plwidth(1.5);
@@ -316,6 +328,7 @@ Series series_against(const std::vector<double>& x, const Channel& channel, Wind
   Series s;
   s.label = channel.unit().empty() ? channel.name()
                                    : fmt::format("{} [{}]", channel.name(), channel.unit());
+  s.channel = channel.name();
   s.x.assign(x.begin() + static_cast<long>(w.begin), x.begin() + static_cast<long>(w.end));
   const auto values = channel.values();
   s.y.assign(values.begin() + static_cast<long>(w.begin),

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -101,24 +103,33 @@ TEST(PlotCli, SeveralLogsOverlayTheSameChannelsWithTheFileInTheLegend) {
   const auto facts = inspect_svg(out);
   ASSERT_TRUE(facts.valid) << facts.error;
   EXPECT_GT(facts.ink, 20.0);
+  // One panel per channel here, its axis naming the channel; the legend names the files.
   const auto texts = svg_texts(out);
-  EXPECT_THAT(texts, Contains("left.vbo: velocity [km/h]"));
-  EXPECT_THAT(texts, Contains("right.vbo: velocity [km/h]"));
-  EXPECT_THAT(texts, Contains("left.vbo: YawRate [deg/s]"));
-  EXPECT_THAT(texts, Contains("right.vbo: YawRate [deg/s]"));
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "velocity [km/h]"), 1);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "YawRate [deg/s]"), 1);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "left.vbo"), 2);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "right.vbo"), 2);
   // Each log keeps its colour in both panels, and the two logs differ.
-  const auto fill_of = [&](const std::string& text) {
-    for (const auto& element : mathchan::test::svg_text_elements(out)) {
-      if (element.text == text) return element.fill;
-    }
-    return std::string("missing");
-  };
-  EXPECT_EQ(fill_of("left.vbo: velocity [km/h]"), fill_of("left.vbo: YawRate [deg/s]"));
-  EXPECT_EQ(fill_of("right.vbo: velocity [km/h]"), fill_of("right.vbo: YawRate [deg/s]"));
-  EXPECT_NE(fill_of("left.vbo: velocity [km/h]"), fill_of("right.vbo: velocity [km/h]"));
-  // One axis per unit, shared by both logs.
-  EXPECT_EQ(std::count(texts.begin(), texts.end(), "km/h"), 1);
-  EXPECT_EQ(std::count(texts.begin(), texts.end(), "deg/s"), 1);
+  std::map<std::string, std::set<std::string>> fills;
+  for (const auto& element : mathchan::test::svg_text_elements(out)) {
+    fills[element.text].insert(element.fill);
+  }
+  EXPECT_EQ(fills["left.vbo"].size(), 1U);
+  EXPECT_EQ(fills["right.vbo"].size(), 1U);
+  EXPECT_NE(fills["left.vbo"], fills["right.vbo"]);
+}
+
+TEST(PlotCli, ChannelsSharingAUnitAreNamedWithTheFileInTheLegend) {
+  const std::string dir = two_logs();
+  const std::string out = dir + "/accel.svg";
+  const auto r = run_cli({"plot", dir + "/logs", "X_Accel", "Y_Accel", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto texts = svg_texts(out);
+  for (const char* entry : {"left.vbo: X_Accel [g]", "left.vbo: Y_Accel [g]",
+                            "right.vbo: X_Accel [g]", "right.vbo: Y_Accel [g]"}) {
+    EXPECT_THAT(texts, Contains(entry));
+  }
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "g"), 1);  // one panel, its axis the unit
 }
 
 TEST(PlotCli, SeveralLogsFromAFolderAsXyPlotAndTrackMap) {
@@ -128,8 +139,9 @@ TEST(PlotCli, SeveralLogsFromAFolderAsXyPlotAndTrackMap) {
   ASSERT_EQ(xy.exit_code, 0) << xy.err;
   EXPECT_TRUE(inspect_svg(dir + "/xy.svg").valid);
   const auto xy_texts = svg_texts(dir + "/xy.svg");
-  EXPECT_THAT(xy_texts, Contains("left.vbo: YawRate [deg/s]"));
-  EXPECT_THAT(xy_texts, Contains("right.vbo: YawRate [deg/s]"));
+  EXPECT_THAT(xy_texts, Contains("left.vbo"));
+  EXPECT_THAT(xy_texts, Contains("right.vbo"));
+  EXPECT_THAT(xy_texts, Contains("YawRate [deg/s]"));
   EXPECT_THAT(xy_texts, Contains("Y_Accel [g]"));
 
   const auto track = run_cli({"plot", dir + "/logs/*.vbo", "--track", "-o", dir + "/track.png"});
