@@ -1,7 +1,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -49,6 +54,31 @@ void expect_same(const Dataset& a, const Dataset& b) {
     for (std::size_t i = 0; i < x.size(); ++i) differ += x[i] == y[i] ? 0u : 1u;
     EXPECT_EQ(differ, 0u) << x.name();
   }
+}
+
+// The data rows of a written .vbo (CRLF) or .csv (LF, one header and one unit row), split at
+// the separator.
+std::vector<std::vector<std::string>> data_rows(const std::string& text, bool vbo) {
+  std::size_t at = vbo ? text.find("[data]\r\n") + 8 : 0;
+  const std::string end = vbo ? "\r\n" : "\n";
+  const char sep = vbo ? ' ' : ',';
+  std::vector<std::vector<std::string>> rows;
+  for (int skip = vbo ? 0 : 2; at < text.size(); --skip) {
+    const std::size_t next = text.find(end, at);
+    const std::string_view line(text.data() + at, next - at);
+    at = next + end.size();
+    if (skip > 0) continue;
+    std::vector<std::string> fields;
+    std::size_t from = 0;
+    while (true) {
+      const std::size_t cut = line.find(sep, from);
+      fields.emplace_back(line.substr(from, cut == std::string_view::npos ? cut : cut - from));
+      if (cut == std::string_view::npos) break;
+      from = cut + 1;
+    }
+    rows.push_back(std::move(fields));
+  }
+  return rows;
 }
 
 class RoundTrip : public ::testing::TestWithParam<std::string> {};
@@ -174,5 +204,84 @@ TEST(CsvWriter, HeaderUnitRowAndEmptyFieldsForMissingSamples) {
   write_log(d, dir + "/bare.csv", no_units);
   EXPECT_TRUE(
       slurp(dir + "/bare.csv").starts_with("time_s,Elapsed_Time,Speed_GPS,Yaw_rate,note\n0,"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LogWriter, WritesEveryValueAsFmtDoesWithTheChannelsDecimals) {
+  // Enough rows for the writers' two-thread path; values of every magnitude, and the cases
+  // where the digit loops must hand over to fmt (near ties, |x|·10^d >= 2^40, huge, tiny).
+  constexpr std::size_t kRows = 20011;
+  const auto time = mathchan::TimeBase::uniform(kRows, 100.0);
+  std::mt19937_64 random(42);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> power(-14, 16);
+  const std::vector<double> special = {0.0,     -0.0,  0.0005,    -0.0005,  0.125, 2.675,
+                                       1e-300,  -1e-9, 9.9999996, 99.99995, 1e15,  -1e200,
+                                       4.35e-7, 1e-5,  123456.5,  0.5,      1.5,   -2.5};
+  struct Column {
+    std::string decimals;
+    bool exponent;
+    bool time;
+  };
+  std::vector<Column> columns = {{"3", false, true}, {"", false, false}, {"0", false, false}};
+  for (int d = 1; d <= 9; ++d) columns.push_back({std::to_string(d), false, false});
+  for (int d = 0; d <= 8; d += 2) columns.push_back({std::to_string(d), true, false});
+  Dataset d;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    std::vector<double> values(kRows);
+    for (std::size_t i = 0; i < kRows; ++i) {
+      if (columns[c].time) {
+        values[i] = 120000.0 + static_cast<double>(i) * 0.01;
+      } else if (i < special.size()) {
+        values[i] = special[i];
+      } else {
+        values[i] = mantissa(random) * std::pow(10.0, power(random));
+      }
+    }
+    mathchan::ChannelInfo info;
+    info.name = fmt::format("c{}", c);
+    if (!columns[c].decimals.empty()) info.attributes["decimals"] = columns[c].decimals;
+    if (columns[c].exponent) info.attributes["exponent"] = "1";
+    if (columns[c].time) info.attributes["role"] = "time";
+    d.add(mathchan::Channel::create(info, time, std::move(values)));
+  }
+  auto expected = [&](std::size_t c, double v) {
+    const Column& col = columns[c];
+    if (col.decimals.empty()) return fmt::format("{}", v);
+    const int digits = std::stoi(col.decimals);
+    if (col.exponent) return fmt::format("{:+.{}E}", v, digits);
+    if (col.time) return fmt::format("{:0{}.{}f}", v, 7 + digits, digits);
+    return fmt::format("{:.{}f}", v, digits);
+  };
+  const std::string dir = mathchan::test::make_temp_dir();
+  write_log(d, dir + "/out.vbo");
+  write_log(d, dir + "/out.csv");
+  for (const bool vbo : {true, false}) {
+    const auto rows = data_rows(slurp(dir + (vbo ? "/out.vbo" : "/out.csv")), vbo);
+    ASSERT_EQ(rows.size(), kRows);
+    const std::size_t skip = vbo ? 0 : 1;  // the CSV starts with time_s
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < kRows; ++i) {
+      ASSERT_EQ(rows[i].size(), columns.size() + skip) << i;
+      if (!vbo) {
+        EXPECT_EQ(rows[i][0], fmt::format("{}", (*time)[i]));
+      }
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        const double v = d.channels()[c]->values()[i];
+        if (rows[i][c + skip] != expected(c, v) && differ++ < 10) {
+          ADD_FAILURE() << "row " << i << " column " << c << ": " << rows[i][c + skip] << " for "
+                        << fmt::format("{:.17g}", v) << ", expected " << expected(c, v);
+        }
+      }
+    }
+    EXPECT_EQ(differ, 0u);
+  }
+  // by hand, for the cases above
+  const auto first = data_rows(slurp(dir + "/out.vbo"), true);
+  EXPECT_EQ(first[0][0], "120000.000");
+  EXPECT_EQ(first[1][4], "-0.00");                           // -0.0, 2 decimals
+  EXPECT_EQ(first[2][5], "0.001");                           // 0.0005 is a little above the tie
+  EXPECT_EQ(first[8][columns.size() - 2], "+1.000000E+01");  // 9.9999996, 6 decimals
+  EXPECT_EQ(first[10][3], "1000000000000000.0");             // 1e15, 1 decimal
   std::filesystem::remove_all(dir);
 }

@@ -1,10 +1,18 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <exception>
+#include <functional>
+#include <iterator>
 #include <ostream>
+#include <span>
+#include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "io/number_writer.hpp"
 #include "io/readers.hpp"
 #include "io/text.hpp"
 #include "mathchan/error.hpp"
@@ -20,13 +28,63 @@ std::string attribute(const ChannelInfo& info, const std::string& key) {
 
 /// How one channel's numbers are written: its file precision when it came from a file, the
 /// shortest text that reads back to the same double otherwise.
-std::string format_value(const ChannelInfo& info, double value) {
+ValueFormat value_format(const ChannelInfo& info) {
   const std::string decimals = attribute(info, "decimals");
-  if (decimals.empty()) return fmt::format("{}", value);
+  if (decimals.empty()) return {};
   const int d = std::stoi(decimals);
-  if (attribute(info, "exponent") == "1") return fmt::format("{:+.{}E}", value, d);
-  if (attribute(info, "role") == "time") return fmt::format("{:0{}.{}f}", value, 7 + d, d);
-  return fmt::format("{:.{}f}", value, d);
+  if (attribute(info, "exponent") == "1") return {ValueStyle::kExponent, d};
+  if (attribute(info, "role") == "time") return {ValueStyle::kTime, d};
+  return {ValueStyle::kFixed, d};
+}
+
+/// Writes rows [0, rows) made by `format_row(row, text)` in order; large outputs are formatted
+/// in blocks on two threads while the blocks before are written.
+void write_rows(std::ostream& out, std::size_t rows,
+                const std::function<void(std::size_t, std::string&)>& format_row) {
+  constexpr std::size_t kBlock = 2048;
+  const unsigned threads =
+      rows < 4 * kBlock ? 1U : std::min(2U, std::max(1U, std::thread::hardware_concurrency()));
+  auto format_block = [&](std::size_t begin, std::string& text) {
+    text.clear();
+    const std::size_t end = std::min(rows, begin + kBlock);
+    for (std::size_t r = begin; r < end; ++r) format_row(r, text);
+  };
+  if (threads == 1) {
+    std::string text;
+    for (std::size_t begin = 0; begin < rows; begin += kBlock) {
+      format_block(begin, text);
+      out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    }
+    return;
+  }
+  // Round k formats `threads` blocks while round k - 1 is written.
+  std::vector<std::string> ready(threads);
+  std::vector<std::string> next(threads);
+  std::size_t begin = 0;
+  std::size_t pending = 0;  // blocks in `ready`
+  while (begin < rows || pending > 0) {
+    std::vector<std::thread> pool;
+    std::vector<std::exception_ptr> errors(threads);
+    std::size_t formed = 0;
+    for (unsigned k = 0; k < threads && begin < rows; ++k, begin += kBlock, ++formed) {
+      pool.emplace_back([&, k, begin] {
+        try {
+          format_block(begin, next[k]);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      });
+    }
+    for (std::size_t k = 0; k < pending; ++k) {
+      out.write(ready[k].data(), static_cast<std::streamsize>(ready[k].size()));
+    }
+    for (auto& t : pool) t.join();
+    for (auto& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
+    std::swap(ready, next);
+    pending = formed;
+  }
 }
 
 /// The channels a writer puts in a file: everything but the reader's derived standard
@@ -108,23 +166,27 @@ void write_vbo(const Dataset& dataset, std::ostream& out, const WriteOptions& op
   for (std::size_t i = 0; i < short_names.size(); ++i) out << (i ? " " : "") << short_names[i];
   out << "\r\n\r\n[data]\r\n";
   const double utc = time->utc_start().value_or(0.0);
-  std::string row;
-  for (std::size_t r = 0; r < time->size(); ++r) {
-    row.clear();
+  std::vector<ValueFormat> formats;
+  std::vector<std::span<const double>> values;
+  for (const auto& c : channels) {
+    formats.push_back(value_format(c->info()));
+    values.push_back(c->values());
+  }
+  write_rows(out, time->size(), [&](std::size_t r, std::string& row) {
+    const std::size_t start = row.size();
     if (!has_time) {
       double tod = std::fmod(utc + (*time)[r], 86400.0);
       const auto whole = static_cast<long>(std::floor(tod + 5e-4));
       const double frac = std::max(0.0, tod - static_cast<double>(whole));
-      row += fmt::format("{:02}{:02}{:02}.{:03}", whole / 3600, (whole / 60) % 60, whole % 60,
-                         std::min(999L, std::lround(frac * 1000.0)));
+      fmt::format_to(std::back_inserter(row), "{:02}{:02}{:02}.{:03}", whole / 3600,
+                     (whole / 60) % 60, whole % 60, std::min(999L, std::lround(frac * 1000.0)));
     }
-    for (const auto& c : channels) {
-      if (!row.empty()) row += ' ';
-      row += format_value(c->info(), (*c)[r]);
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      if (row.size() != start) row += ' ';
+      append_value(row, formats[c], values[c][r]);
     }
     row += "\r\n";
-    out << row;
-  }
+  });
 }
 
 void write_csv(const Dataset& dataset, std::ostream& out, const WriteOptions& options) {
@@ -145,17 +207,21 @@ void write_csv(const Dataset& dataset, std::ostream& out, const WriteOptions& op
     out << "\n";
   }
   const TimeBasePtr& time = channels.front()->time_base();
-  std::string row;
-  for (std::size_t r = 0; r < time->size(); ++r) {
-    row = fmt::format("{}", (*time)[r]);
-    for (const auto& c : channels) {
+  std::vector<ValueFormat> formats;
+  std::vector<std::span<const double>> values;
+  for (const auto& c : channels) {
+    formats.push_back(value_format(c->info()));
+    values.push_back(c->values());
+  }
+  write_rows(out, time->size(), [&](std::size_t r, std::string& row) {
+    append_value(row, ValueFormat{}, (*time)[r]);
+    for (std::size_t c = 0; c < values.size(); ++c) {
       row += sep;
-      const double v = (*c)[r];
-      if (std::isfinite(v)) row += format_value(c->info(), v);
+      const double v = values[c][r];
+      if (std::isfinite(v)) append_value(row, formats[c], v);
     }
     row += '\n';
-    out << row;
-  }
+  });
 }
 
 }  // namespace mathchan::io
