@@ -1,9 +1,15 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -382,6 +388,96 @@ TEST(VboReader, VboxToolsQuotedCsvExport) {
   EXPECT_DOUBLE_EQ(d.at("Brake_Pressure")->values()[1], 1.75);
   EXPECT_NEAR(d.at("latitude_deg")->values()[0], 3141.68909263 / 60.0, 1e-12);
   EXPECT_NEAR((*d.channels().front()->time_base())[1], 0.01, 1e-9);
+}
+
+TEST(VboReader, NumbersAreCorrectlyRoundedInEveryWrittenForm) {
+  // Random numbers in every form a log writes them (fixed point with 0 to 19 digits, leading
+  // zeros, signs, exponents, 16 to 25 significant digits, ".5" and "5."), each read value
+  // compared bit for bit with strtod (correctly rounded) of the same text.
+  std::mt19937_64 random(7);
+  auto digits = [&](int count) {
+    std::string out;
+    for (int i = 0; i < count; ++i) out += static_cast<char>('0' + random() % 10);
+    return out;
+  };
+  auto number = [&](std::size_t kind) {
+    std::string out = random() % 3 == 0 ? "-" : (random() % 2 == 0 ? "+" : "");
+    const int whole = static_cast<int>(random() % 8);
+    const int fraction = static_cast<int>(random() % 12);
+    switch (kind % 6) {
+      case 0:  // fixed, maybe zero padded
+        out += whole == 0 ? std::string("0") : digits(whole);
+        out += '.';
+        out += digits(fraction + 1);
+        break;
+      case 1:  // VBOX exponent form
+        out += digits(1);
+        out += '.';
+        out += digits(6);
+        out += random() % 2 ? "E-" : "E+";
+        out += digits(2);
+        break;
+      case 2:  // many significant digits (some beyond 2^53, some beyond 19 digits)
+        out += digits(1 + static_cast<int>(random() % 12));
+        out += '.';
+        out += digits(5 + static_cast<int>(random() % 14));
+        break;
+      case 3:  // integers, leading zeros
+        out += "000";
+        out += digits(1 + static_cast<int>(random() % 18));
+        break;
+      case 4:  // large and small exponents
+        out += digits(1 + static_cast<int>(random() % 17));
+        out += 'e';
+        out += std::to_string(static_cast<int>(random() % 80) - 40);
+        break;
+      default:  // no digits on one side of the point
+        if (random() % 2 != 0) {
+          out += '.';
+          out += digits(1 + fraction);
+        } else {
+          out += digits(1 + whole);
+          out += '.';
+        }
+    }
+    return out;
+  };
+  const std::string dir = mathchan::test::make_temp_dir();
+  const std::string path = dir + "/numbers.vbo";
+  constexpr std::size_t kRows = 3000;
+  constexpr std::size_t kColumns = 12;
+  std::vector<std::vector<std::string>> texts(kRows);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "[header]\r\nsatellites\r\ntime\r\n";
+    for (std::size_t c = 0; c < kColumns; ++c) out << "n" << c << "\r\n";
+    out << "\r\n[column names]\r\nsats time";
+    for (std::size_t c = 0; c < kColumns; ++c) out << " n" << c;
+    out << "\r\n\r\n[data]\r\n";
+    for (std::size_t r = 0; r < kRows; ++r) {
+      out << "008 1000" << r / 1000 << r / 100 % 10 << '.' << r / 10 % 10 << r % 10;
+      for (std::size_t c = 0; c < kColumns; ++c) {
+        texts[r].push_back(number(c + r));
+        out << ' ' << texts[r].back();
+      }
+      out << "\r\n";
+    }
+  }
+  const Dataset d = read_log(path);
+  std::size_t differ = 0;
+  for (std::size_t c = 0; c < kColumns; ++c) {
+    const auto values = d.channels()[2 + c]->values();  // after sats and time
+    ASSERT_EQ(d.channels()[2 + c]->name(), fmt::format("n{}", c));
+    ASSERT_EQ(values.size(), kRows);
+    for (std::size_t r = 0; r < kRows; ++r) {
+      const double expected = std::strtod(texts[r][c].c_str(), nullptr);
+      if (std::memcmp(&values[r], &expected, sizeof expected) != 0 && differ++ < 10) {
+        ADD_FAILURE() << "'" << texts[r][c] << "' read as " << values[r];
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0u);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(VboReaderBadInput, EmptyFile) {

@@ -267,6 +267,9 @@ std::vector<Dataset> build_datasets(Table table, const ReadOptions& options) {
     const TimeSelection& sel = selections[g];
     const std::vector<double>& seconds = group_seconds[g];
     auto file_row = [&group](std::size_t i) { return group.rows.empty() ? i : group.rows[i]; };
+    // Usually every row is kept in place: then the columns move as they are.
+    bool every_row = group.rows.empty();
+    for (std::size_t k = 0; every_row && k < sel.kept.size(); ++k) every_row = sel.kept[k] == k;
     for (std::size_t s = 0; s < segments; ++s) {
       const std::size_t from = segments == 1 ? 0 : sel.segment_starts[s];
       const std::size_t to =
@@ -278,8 +281,11 @@ std::vector<Dataset> build_datasets(Table table, const ReadOptions& options) {
         std::vector<double> values;
         if (segments == 1) {
           values = std::move(table.values[c]);
-          for (std::size_t k = 0; k < sel.kept.size(); ++k)
-            values[k] = values[file_row(sel.kept[k])];
+          if (!every_row) {
+            for (std::size_t k = 0; k < sel.kept.size(); ++k) {
+              values[k] = values[file_row(sel.kept[k])];
+            }
+          }
           values.resize(sel.kept.size());
         } else {
           values.resize(to - from);

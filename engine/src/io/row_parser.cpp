@@ -1,6 +1,7 @@
 #include "io/row_parser.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <thread>
@@ -104,6 +105,32 @@ std::string field_name(const RowLayout& layout, std::size_t c) {
 }
 
 inline bool is_blank(char c) noexcept { return c == ' ' || c == '\t'; }
+
+// '\n' bytes in `text`, eight bytes at a time: per byte 1 where it is '\n' (an exact zero-byte
+// test of text ^ '\n'), summed bytewise for up to 255 words, then across the bytes
+// (in 16-bit lanes, so the total of up to 8 x 255 fits).
+std::size_t count_newlines(std::string_view text) noexcept {
+  constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  std::size_t count = 0;
+  while (end - p >= 8) {
+    std::uint64_t sums = 0;
+    for (int k = 0; k < 255 && end - p >= 8; ++k, p += 8) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, p, 8);
+      const std::uint64_t x = word ^ 0x0A0A0A0A0A0A0A0AULL;  // '\n' in every byte
+      const std::uint64_t high = ((x & kLow7) + kLow7) | x;  // high bit 0 only in zero bytes
+      sums += (~high >> 7) & kOnes;
+    }
+    const std::uint64_t pairs =
+        (sums & 0x00FF00FF00FF00FFULL) + ((sums >> 8) & 0x00FF00FF00FF00FFULL);
+    count += static_cast<std::size_t>((pairs * 0x0001000100010001ULL) >> 48);
+  }
+  for (; p < end; ++p) count += *p == '\n' ? 1U : 0U;
+  return count;
+}
 
 // Parses one chunk; `columns` already sized for every row of every chunk.
 void parse_chunk(std::string_view text, Chunk& chunk, const RowLayout& layout,
@@ -244,7 +271,7 @@ ParsedRows parse_rows(const MappedFile& file, std::size_t begin, std::size_t end
     std::size_t newlines = 0;
     for (std::size_t window = from; window < to; window += kWindow) {
       const std::string_view part = text.substr(window, std::min(kWindow, to - window));
-      newlines += static_cast<std::size_t>(std::count(part.begin(), part.end(), '\n'));
+      newlines += count_newlines(part);
       file.release(window, window + part.size());
     }
     count = newlines + (to > from && text[to - 1] != '\n' ? 1 : 0);
@@ -269,8 +296,25 @@ ParsedRows parse_rows(const MappedFile& file, std::size_t begin, std::size_t end
   ParsedRows result;
   result.first_line = first_line;
   result.columns.resize(n);
-  for (auto& column : result.columns) column.resize(total);
-  if (layout.time_column < n) result.time_of_day.resize(total);
+  // The columns' first touch (page faults, zeroing) is a good part of the load: spread it.
+  {
+    std::vector<std::exception_ptr> errors(threads);
+    auto allocate = [&](unsigned k) {
+      try {
+        for (std::size_t c = k; c < n; c += threads) result.columns[c].resize(total);
+        if (k == 0 && layout.time_column < n) result.time_of_day.resize(total);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned k = 1; k < threads; ++k) pool.emplace_back(allocate, k);
+    allocate(0);
+    for (auto& t : pool) t.join();
+    for (const auto& error : errors) {
+      if (error) std::rethrow_exception(error);
+    }
+  }
   auto work = [&](Chunk& chunk) {
     try {
       parse_chunk(text, chunk, layout, result.columns, result.time_of_day, file);
