@@ -3,6 +3,8 @@
 #   ./setup.sh         set up, then run the demo job on the bundled default input
 #   ./setup.sh test    set up, then run the whole test suite
 #   ./setup.sh build   set up only
+#   ./setup.sh bench   set up with the benchmarks and their optional Debian packages (python3-numpy,
+#                      python3-pandas, python3-scipy), then run them (docs/performance.md)
 # Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc).
 set -euo pipefail
 
@@ -22,6 +24,12 @@ packages=(
 )
 # npm ships inside some nodejs builds; Debian packages it on its own.
 command -v npm >/dev/null 2>&1 || packages+=(npm)
+# Only the benchmarks need these: the pandas/numpy/scipy side of the comparisons.
+cmake_options=()
+if [ "$mode" = bench ]; then
+  packages+=(python3-numpy python3-pandas python3-scipy)
+  cmake_options+=(-DMATHCHAN_BUILD_BENCHMARKS=ON -DPython3_EXECUTABLE=/usr/bin/python3)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -40,7 +48,7 @@ if [ ! -d engine/report/node_modules ]; then
   (cd engine/report && npm ci --no-audit --no-fund >&2)
 fi
 
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >&2
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${cmake_options[@]}" >&2
 cmake --build "$build_dir" -j "$jobs" >&2
 
 case "$mode" in
@@ -52,8 +60,15 @@ case "$mode" in
     ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure
     ;;
   build) ;;
+  bench)
+    # Timings, never pass/fail; the machine should be otherwise idle.
+    "$build_dir/bin/log_read_bench"
+    "$build_dir/bin/expression_bench" 10000000 5
+    /usr/bin/python3 tests/bench/signal_bench_scipy.py "$build_dir/bin/signal_bench"
+    /usr/bin/python3 tests/bench/whole_job.py "$build_dir"
+    ;;
   *)
-    echo "setup: unknown mode '$mode'; use demo, test or build" >&2
+    echo "setup: unknown mode '$mode'; use demo, test, build or bench" >&2
     exit 2
     ;;
 esac
