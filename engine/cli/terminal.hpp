@@ -19,8 +19,8 @@ namespace mathchan::cli {
 /// `text` in green (pass) or red (fail) when `colour` is on, else unchanged.
 [[nodiscard]] std::string coloured_verdict(std::string_view text, bool passed, bool colour);
 
-/// A one-line progress bar on a terminal, redrawn in place; does nothing when disabled.
-/// Safe to advance from several threads.
+/// A one-line progress bar on a terminal (drawn at 0/N at once, redrawn in place, never wider
+/// than the terminal); does nothing when disabled. Safe to advance from several threads.
 class ProgressBar {
  public:
   ProgressBar(std::ostream& err, std::size_t total, bool enabled);
@@ -36,6 +36,8 @@ class ProgressBar {
   void finish();
 
  private:
+  void draw(std::string_view label);  ///< with the mutex held (or before any thread starts)
+
   std::ostream& err_;
   std::size_t total_;
   std::size_t done_ = 0;

@@ -185,3 +185,25 @@ TEST(BatchCli, InfoDescribesAFolderInOrderAndNamesTheLogItCannotRead) {
     ++next;
   }
 }
+
+TEST(BatchCli, TheProgressBarStaysOnOneLineOfANarrowTerminal) {
+  std::vector<std::string> logs;
+  const std::string dir = make_folder(logs);
+  const auto r =
+      run_cli_on_terminal({"measure", dir + "/logs", "--channels", "velocity"}, false, {}, 50);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Every redraw starts with "\r\x1b[K"; what follows must fit in 49 columns.
+  const std::string redraw = "\r\x1b[K";
+  std::size_t at = r.err.find(redraw);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  std::size_t draws = 0;
+  while (at != std::string::npos) {
+    const std::size_t next = r.err.find(redraw, at + redraw.size());
+    const std::string line = r.err.substr(at + redraw.size(), next - at - redraw.size());
+    EXPECT_LE(line.size(), 49U) << line;
+    if (!line.empty()) ++draws;
+    at = next;
+  }
+  EXPECT_EQ(draws, logs.size() + 1);  // 0/8, then once per log
+  EXPECT_THAT(r.err, HasSubstr("] 8/8 "));
+}

@@ -54,10 +54,13 @@ std::vector<char*> pointers(std::vector<std::string>& storage) {
 }  // namespace
 
 CliResult run_cli_on_terminal(const std::vector<std::string>& args, bool stdout_on_terminal,
-                              const std::vector<std::string>& env) {
+                              const std::vector<std::string>& env, unsigned short columns) {
   int master = -1;
   int slave = -1;
-  if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) {
+  winsize size{};
+  size.ws_col = columns;
+  size.ws_row = columns == 0 ? 0 : 24;
+  if (openpty(&master, &slave, nullptr, nullptr, &size) != 0) {
     throw std::runtime_error("cannot open a pseudo-terminal");
   }
   const std::string dir = make_temp_dir();

@@ -25,9 +25,11 @@ struct CliResult {
 /// Runs mathchan with stderr on a pseudo-terminal (and stdout too when `stdout_on_terminal`),
 /// as a user at a terminal would. What the terminal showed is in `err` (newlines as "\r\n");
 /// `out` holds stdout when it is not on the terminal.
+/// The terminal is `columns` wide (0: the terminal does not say).
 [[nodiscard]] CliResult run_cli_on_terminal(const std::vector<std::string>& args,
                                             bool stdout_on_terminal,
-                                            const std::vector<std::string>& env = {});
+                                            const std::vector<std::string>& env = {},
+                                            unsigned short columns = 0);
 
 /// Path of the built mathchan binary.
 [[nodiscard]] std::string cli_path();
