@@ -135,7 +135,9 @@ std::string summary_table(const std::vector<SummaryRow>& rows, bool colour) {
     cells[0].push_back("key values");
   }
   for (const auto& r : rows) {
-    std::vector<std::string> line{r.file, std::to_string(r.samples), format_number(r.duration)};
+    const bool errored = r.verdict == "ERROR";  // nothing was read
+    std::vector<std::string> line{r.file, errored ? "-" : std::to_string(r.samples),
+                                  errored ? "-" : format_number(r.duration)};
     if (verdicts) {
       line.push_back(r.verdict);
       line.push_back(r.key_values);

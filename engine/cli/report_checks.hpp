@@ -43,7 +43,7 @@ struct SummaryRow {
   std::string file;
   std::size_t samples = 0;
   double duration = 0.0;
-  std::string verdict;  ///< "PASS", "FAIL" or "" without a script
+  std::string verdict;  ///< "PASS", "FAIL", "ERROR" (samples and duration shown as "-") or ""
   std::string key_values;
 };
 

@@ -198,7 +198,7 @@ TEST_F(RunBatchCli, AnErrorNamesItsFileAndTheOtherRunsGoOn) {
   const auto rows = summary_rows(human.out);
   ASSERT_EQ(rows.size(), 3U) << human.out;
   EXPECT_THAT(rows[1], HasSubstr("b.vbo"));
-  EXPECT_THAT(rows[1], HasSubstr("ERROR"));
+  EXPECT_THAT(rows[1], HasSubstr(" -  ERROR"));  // no samples, no duration: nothing was read
 }
 
 TEST_F(RunBatchCli, ProgressBarOnlyWhenStderrIsATerminal) {
