@@ -80,8 +80,8 @@ Command measure_command() {
               for (const auto& r : results) {
                 if (r) print_log_warnings(context, r->file, r->warnings);
               }
-              if (std::none_of(results.begin(), results.end(),
-                               [](const auto& r) { return r.has_value(); })) {
+              if (!o->json && std::none_of(results.begin(), results.end(),
+                                           [](const auto& r) { return r.has_value(); })) {
                 print_batch_errors(context.err, files, errors);
                 return batch_exit_code(errors, false);
               }
@@ -93,7 +93,14 @@ Command measure_command() {
                                   {"window", window_json(r->window)},
                                   {"channels", measure_json(r->rows)}});
                 }
-                context.out << nlohmann::json{{"logs", logs}}.dump(2) << '\n';
+                nlohmann::json failed = nlohmann::json::array();
+                for (std::size_t i = 0; i < files.size(); ++i) {
+                  if (!errors[i]) continue;
+                  nlohmann::json entry = batch_error_json(*errors[i]);
+                  entry["file"] = files[i];
+                  failed.push_back(std::move(entry));
+                }
+                context.out << nlohmann::json{{"logs", logs}, {"errors", failed}}.dump(2) << '\n';
               } else if (o->csv) {
                 bool header = true;
                 for (const auto& r : results) {

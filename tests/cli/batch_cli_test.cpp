@@ -141,7 +141,11 @@ TEST(BatchCli, ABrokenLogIsNamedAndTheOtherLogsAreStillReportedAndMeasured) {
   const auto measure = run_cli({"measure", dir + "/logs", "--channels", "velocity", "--json"});
   EXPECT_EQ(measure.exit_code, 3);
   EXPECT_THAT(measure.err, HasSubstr("mathchan: error: " + broken));
-  EXPECT_EQ(nlohmann::json::parse(measure.out).at("logs").size(), logs.size() - 1);
+  const auto measured = nlohmann::json::parse(measure.out);
+  EXPECT_EQ(measured.at("logs").size(), logs.size() - 1);
+  ASSERT_EQ(measured.at("errors").size(), 1U);
+  EXPECT_EQ(measured.at("errors").at(0).at("file"), broken);
+  EXPECT_EQ(measured.at("errors").at(0).at("exit_code"), 3);
 }
 
 TEST(BatchCli, ReportJsonHoldsTheSameRunsAsRunAndASummary) {
