@@ -51,6 +51,9 @@ mathchan_test(plot_cli_test SOURCES cli/plot_cli_test.cpp)
 mathchan_test(report_cli_test SOURCES cli/report_cli_test.cpp)
 mathchan_test(batch_cli_test SOURCES cli/batch_cli_test.cpp)
 mathchan_test(run_batch_cli_test SOURCES cli/run_batch_cli_test.cpp)
+# The batch scheduling rules of the command line (header-only, engine/cli/parallel.hpp).
+mathchan_test(parallel_test SOURCES cli/parallel_test.cpp)
+target_include_directories(parallel_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/cli)
 add_subdirectory(plugin_fixtures)
 mathchan_test(plugin_loader_test SOURCES unit/plugin_loader_test.cpp)
 add_dependencies(plugin_loader_test mathchan_signal_module mathchan_example_plugin

@@ -12,11 +12,32 @@
 
 namespace mathchan::cli {
 
+namespace {
+
+// The reader threads of the batch whose work runs on this thread (0: the reader's default).
+thread_local unsigned t_reader_threads = 0;
+
+}  // namespace
+
+ReadOptions batch_read_options() {
+  ReadOptions options;
+  options.threads = t_reader_threads;
+  return options;
+}
+
 BatchErrors run_batch(const Context& context, const std::vector<std::string>& labels, unsigned jobs,
                       const std::function<void(std::size_t)>& work) {
   BatchErrors errors(labels.size());
   ProgressBar progress(context.err, labels.size(), stderr_is_terminal() && !context.quiet);
-  for_each_index(labels.size(), job_count(jobs), [&](std::size_t i) {
+  const unsigned threads = job_count(jobs);
+  const unsigned readers = reader_threads(threads, labels.size());
+  for_each_index(labels.size(), threads, [&](std::size_t i) {
+    const unsigned outside = t_reader_threads;
+    t_reader_threads = readers;
+    struct Restore {
+      unsigned value;
+      ~Restore() { t_reader_threads = value; }
+    } restore{outside};
     const auto start = std::chrono::steady_clock::now();
     try {
       work(i);

@@ -180,7 +180,7 @@ Command info_command() {
               std::vector<std::string> texts(inputs.size());
               std::vector<nlohmann::json> objects(inputs.size());
               const BatchErrors errors = run_batch(context, inputs, *jobs, [&](std::size_t i) {
-                ReadOptions options;
+                ReadOptions options = batch_read_options();
                 options.producer = *producer;
                 const Dataset dataset = read_log(inputs[i], options);
                 if (*json) {

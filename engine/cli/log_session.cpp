@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "batch.hpp"
 #include "mathchan/log_io.hpp"
 
 namespace mathchan::cli {
@@ -17,7 +18,7 @@ LogSession::LogSession(const Registry& registry, const std::string& path,
                        const ChannelSet& channels)
     : path_(path) {
   for (const auto& file : channels.files) channel_paths_.push_back(file.path);
-  Dataset log = read_log(path);
+  Dataset log = read_log(path, batch_read_options());
   reader_warnings_ = log.metadata().warnings;
   graph_ = std::make_unique<Graph>(registry, std::move(log), channels.files);
 }

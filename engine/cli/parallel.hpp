@@ -16,6 +16,14 @@ namespace mathchan::cli {
   return std::max(1U, std::thread::hardware_concurrency());
 }
 
+/// Threads one log's reader may use while `jobs` threads process `items` logs: the threads no
+/// other log of the batch needs, at least 1, so a batch never runs more than `jobs` parsing
+/// threads (`--jobs 1` reads on one thread; one log on two jobs reads on two).
+[[nodiscard]] inline unsigned reader_threads(unsigned jobs, std::size_t items) {
+  const std::size_t at_once = std::max<std::size_t>(1, std::min<std::size_t>(jobs, items));
+  return std::max(1U, jobs / static_cast<unsigned>(at_once));
+}
+
 /// Calls `work(i)` for i = 0..count-1 on up to `jobs` threads, each index once; the caller
 /// keeps results by index, so the order of the output never depends on the scheduling. An
 /// exception escaping `work` stops the rest from starting and is rethrown here (the one of

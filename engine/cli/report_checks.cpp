@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "batch.hpp"
 #include "mathchan/error.hpp"
 #include "mathchan/log_io.hpp"
 #include "mathchan/script.hpp"
@@ -106,7 +107,7 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
     }
     options.set[item.substr(0, eq)] = item.substr(eq + 1);
   }
-  options.open_log = [](const std::string& path) { return read_log(path); };
+  options.open_log = [](const std::string& path) { return read_log(path, batch_read_options()); };
   options.print = [](const std::string&) {};
   const ScriptReport report = run_script(script, registry, options);
   ScriptOutcome outcome;

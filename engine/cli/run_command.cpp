@@ -215,7 +215,7 @@ ScriptOptions script_options(const RunOptions& o, const std::vector<std::string>
   options.set = parse_set(o.set);
   options.limits.max_instructions = o.max_instructions;
   options.limits.max_memory_bytes = o.max_memory_mib << 20;
-  options.open_log = [](const std::string& path) { return read_log(path); };
+  options.open_log = [](const std::string& path) { return read_log(path, batch_read_options()); };
   options.write_log = [](const Dataset& dataset, const std::string& path) {
     write_log(dataset, path);
   };

@@ -265,17 +265,19 @@ def main():
             report(m, p, ratios, f"; mathchan {med(m.wall) / n * 1e6:.2f} us/sample, pandas "
                                  f"{med(p.wall) / n * 1e6:.2f} us/sample")
 
-        print("\nbatch: mathchan measure of 8 logs of 4 minutes, --jobs 2 against --jobs 1")
+        print("\nbatch: job 2 without the write on 8 logs of 4 minutes (run --each), --jobs 2 "
+              "against --jobs 1")
         parts = []
         for k in range(8):
             part = os.path.join(work, f"batch_{k}.vbo")
             cut(log, part, 4, offset_minutes=4 * k)
             parts.append(part)
-        cmd = [mathchan, "measure", *parts, "-c", RADIUS_CH, "--from", str(WINDOW[0]), "--to",
-               str(WINDOW[1]), "--channels", ",".join(MEASURED), "--json", "--jobs"]
-        two = Timed("mathchan measure --jobs 2", cmd + ["2"])
-        one = Timed("mathchan measure --jobs 1", cmd + ["1"])
-        core = Timed("mathchan measure, one core", ["taskset", "-c", "0", *cmd, "2"])
+        cmd = [mathchan, "-q", "run", RADIUS_LUA, *parts, "--each", "--set",
+               f"channels={RADIUS_CH}", "--set", f"from={WINDOW[0]}", "--set",
+               f"to={WINDOW[1]}", "--jobs"]
+        two = Timed("mathchan run --each --jobs 2", cmd + ["2"])
+        one = Timed("mathchan run --each --jobs 1", cmd + ["1"])
+        core = Timed("mathchan run --each, one core", ["taskset", "-c", "0", *cmd, "2"])
         ratios = alternate(two, one, max(3, a.runs))
         core_ratios = alternate(two, core, max(3, a.runs))
         for t in (two, one, core):
