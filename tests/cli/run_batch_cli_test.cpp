@@ -263,3 +263,30 @@ TEST_F(RunBatchCli, AMisspeltParameterStopsTheBatchWithOneError) {
     EXPECT_THAT(r.err, HasSubstr("has no parameter 'max_growht' (did you mean 'max_growth'?)"));
   }
 }
+
+TEST_F(RunBatchCli, OneJobAndTwoJobsWriteTheSameReportAndJson) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  const auto read = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+  };
+  for (const std::string jobs : {"1", "2"}) {
+    const auto run =
+        run_cli({"-q", "run", r79_script(), *dir_ + "/logs", "--jobs", jobs, "--report",
+                 dir + "/run" + jobs + ".html", "--json", dir + "/run" + jobs + ".json"});
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    const auto report = run_cli({"-q", "report", *dir_ + "/logs", "--script", r79_script(),
+                                 "--jobs", jobs, "-o", dir + "/report" + jobs + ".html"});
+    EXPECT_EQ(report.exit_code, 1) << report.err;
+  }
+  for (const auto& [stem, extension] :
+       {std::pair{"run", "html"}, std::pair{"run", "json"}, std::pair{"report", "html"}}) {
+    const std::string one = fmt::format("{}/{}1.{}", dir, stem, extension);
+    const std::string two = fmt::format("{}/{}2.{}", dir, stem, extension);
+    const std::string a = read(one);
+    EXPECT_FALSE(a.empty()) << one;
+    EXPECT_TRUE(a == read(two)) << one << " differs from " << two;
+  }
+}
