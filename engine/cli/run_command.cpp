@@ -384,6 +384,12 @@ Command run_command() {
             }
             return run_batch_of_logs(*o, context, script, files);
           }
+          if (logs.size() > 1 && !context.quiet) {
+            context.err << fmt::format(
+                "mathchan: note: the {} logs are the inputs of one run; add --each to run the "
+                "script once per log\n",
+                logs.size());
+          }
           ScriptOptions options = script_options(*o, logs);
           const bool json_to_stdout = o->json == "-";
           std::ostream& printed = json_to_stdout ? context.err : context.out;

@@ -159,9 +159,13 @@ TEST_F(RunBatchCli, LogsNamedOneByOneAreOneRunUnlessEach) {
   const auto one = nlohmann::json::parse(together.out);
   EXPECT_FALSE(one.contains("runs"));
   EXPECT_EQ(one.at("inputs"), nlohmann::json::array({a, b}));
+  // A shell-expanded pattern arrives the same way, so the rule is said on stderr.
+  EXPECT_THAT(together.err, HasSubstr("mathchan: note: the 2 logs are the inputs of one run; add "
+                                      "--each to run the script once per log"));
 
   const auto each = run_cli({"run", r79_script(), a, b, "--each", "--json", "-"});
   ASSERT_EQ(each.exit_code, 0) << each.err;
+  EXPECT_THAT(each.err, Not(HasSubstr("note")));
   const auto runs = nlohmann::json::parse(each.out).at("runs");
   ASSERT_EQ(runs.size(), 2U);
   EXPECT_EQ(runs[0].at("inputs"), nlohmann::json::array({a}));
