@@ -211,3 +211,14 @@ TEST(BatchCli, TheProgressBarStaysOnOneLineOfANarrowTerminal) {
   EXPECT_EQ(draws, logs.size() + 1);  // 0/8, then once per log
   EXPECT_THAT(r.err, HasSubstr("] 8/8 "));
 }
+
+TEST(BatchCli, AReportOfNoReadableLogIsNotWritten) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  std::filesystem::create_directory(dir + "/logs");
+  std::ofstream(dir + "/logs/only.vbo") << "not a log\n";
+  const auto r = run_cli({"report", dir + "/logs", "-o", dir + "/r.html"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_THAT(r.err, HasSubstr("mathchan: error: " + dir + "/logs/only.vbo"));
+  EXPECT_THAT(r.err, HasSubstr("no log could be read; " + dir + "/r.html was not written"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/r.html"));
+}
