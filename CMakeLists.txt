@@ -3,6 +3,7 @@ project(mathchan VERSION 0.1.0 DESCRIPTION "Maths-channel engine for vehicle tes
 
 option(MATHCHAN_BUILD_TESTS "Build the test suite" ON)
 option(MATHCHAN_BUILD_BENCHMARKS "Build the benchmarks (never run by CI)" OFF)
+option(MATHCHAN_BUILD_FUZZERS "Build the libFuzzer targets (clang; preset 'fuzz')" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,4 +40,7 @@ if(MATHCHAN_BUILD_TESTS)
   endif()
   pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
   add_subdirectory(tests)
+endif()
+if(MATHCHAN_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

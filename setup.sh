@@ -5,6 +5,10 @@
 #   ./setup.sh build   set up only
 #   ./setup.sh bench   set up with the benchmarks and their optional Debian packages (python3-numpy,
 #                      python3-pandas, python3-scipy), then run them (docs/performance.md)
+#   ./setup.sh sanitize          also build the suite with ASan + UBSan (preset asan, build-asan)
+#                                and run it there
+#   ./setup.sh fuzz [SECONDS]    also build the libFuzzer targets with clang (preset fuzz) and
+#                                run each for SECONDS (default 600); see docs/reliability.md
 # Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc).
 set -euo pipefail
 
@@ -30,6 +34,8 @@ if [ "$mode" = bench ]; then
   packages+=(python3-numpy python3-pandas python3-scipy)
   cmake_options+=(-DMATHCHAN_BUILD_BENCHMARKS=ON -DPython3_EXECUTABLE=/usr/bin/python3)
 fi
+# libFuzzer and clang's sanitizer runtimes, only for the fuzzing build.
+if [ "$mode" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -67,8 +73,16 @@ case "$mode" in
     /usr/bin/python3 tests/bench/signal_bench_scipy.py "$build_dir/bin/signal_bench"
     /usr/bin/python3 tests/bench/whole_job.py "$build_dir"
     ;;
+  sanitize)
+    cmake --preset asan >&2
+    cmake --build --preset asan -j "$jobs" >&2
+    ctest --preset asan -j "$jobs"
+    ;;
+  fuzz)
+    tests/fuzz/run_fuzzers.sh "${2:-600}"
+    ;;
   *)
-    echo "setup: unknown mode '$mode'; use demo, test, build or bench" >&2
+    echo "setup: unknown mode '$mode'; use demo, test, build, bench, sanitize or fuzz" >&2
     exit 2
     ;;
 esac

@@ -1,5 +1,6 @@
 // The composition root: makes the Registry, registers the built-in operator groups, loads plugin
 // folders and dispatches the sub-command.
+#include <cctype>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -35,6 +36,18 @@ std::vector<std::string> plugin_path_from_environment() {
   return folders;
 }
 
+// CLI11's message in the form of the other errors: lower case, then where to read the usage.
+std::string parse_error_message(const CLI::App& app, const CLI::ParseError& e) {
+  std::string message = e.what();
+  if (!message.empty()) {
+    message[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(message[0])));
+  }
+  std::string help = "mathchan --help";
+  for (const CLI::App* sub : app.get_subcommands())
+    help = "mathchan " + sub->get_name() + " --help";
+  return fmt::format("{}; '{}' lists the options", message, help);
+}
+
 int run(int argc, char** argv) {
   mathchan::Registry registry;
   mathchan::cli::Context context{registry, std::cout, std::cerr};
@@ -63,8 +76,9 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : static_cast<int>(ExitCode::kUsage);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "mathchan: error: " << parse_error_message(app, e) << '\n';
+    return static_cast<int>(ExitCode::kUsage);
   }
 
   register_builtins(registry);

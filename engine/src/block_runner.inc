@@ -242,10 +242,10 @@ void run_block(const BlockProgram::Instr* code, std::size_t count, BlockSlot* st
           case Code::kDiv: binary(x, y, len, [](double a, double b) { return a / b; }); break;
           case Code::kPow: binary(x, y, len, [](double a, double b) { return std::pow(a, b); }); break;
           case Code::kLand:
-            binary(x, y, len, [](double a, double b) { return (a != 0.0) & (b != 0.0) ? 1.0 : 0.0; });
+            binary(x, y, len, [](double a, double b) { return ((a != 0.0) & (b != 0.0)) ? 1.0 : 0.0; });
             break;
           default:
-            binary(x, y, len, [](double a, double b) { return (a != 0.0) | (b != 0.0) ? 1.0 : 0.0; });
+            binary(x, y, len, [](double a, double b) { return ((a != 0.0) | (b != 0.0)) ? 1.0 : 0.0; });
             break;
         }
         break;

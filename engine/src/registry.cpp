@@ -127,7 +127,7 @@ OperatorResult Registry::call(std::string_view name, std::vector<ChannelPtr> inp
   }
   for (const auto& [key, value] : params) {
     const auto spec = std::find_if(op.info.params.begin(), op.info.params.end(),
-                                   [&](const ParamSpec& s) { return s.name == key; });
+                                   [&key = key](const ParamSpec& s) { return s.name == key; });
     if (spec == op.info.params.end()) {
       throw OperatorError::UnknownParameter(name, key, nearest_names(key, known));
     }

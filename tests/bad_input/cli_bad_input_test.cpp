@@ -14,7 +14,16 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 
 TEST(CliBadInput, UnknownOption) {
   const auto r = run_cli({"operators", "--colour"});
-  EXPECT_EQ(first_line(r.err), "The following argument was not expected: --colour");
+  EXPECT_EQ(r.err,
+            "mathchan: error: the following argument was not expected: --colour; 'mathchan "
+            "operators --help' lists the options\n");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(CliBadInput, MissingSubCommand) {
+  const auto r = run_cli({"-q"});
+  EXPECT_EQ(r.err,
+            "mathchan: error: a subcommand is required; 'mathchan --help' lists the options\n");
   EXPECT_EQ(r.exit_code, 2);
 }
 

@@ -272,7 +272,10 @@ Table read_csv_table(const MappedFile& file, const std::string& path, const Read
   for (auto& t : table.seconds) t *= scale;
   if (unix_time) {
     table.utc_of_seconds_zero = 0.0;
-    if (!table.seconds.empty()) {
+    // A date only for a time gmtime can convert (the year 1970 up to 9999).
+    constexpr double kYear10000 = 253402300800.0;
+    if (!table.seconds.empty() && table.seconds.front() >= 0.0 &&
+        table.seconds.front() < kYear10000) {
       const auto day = static_cast<std::time_t>(std::floor(table.seconds.front()));
       std::tm utc{};
       ::gmtime_r(&day, &utc);

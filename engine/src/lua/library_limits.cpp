@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -8,12 +9,12 @@
 
 #include "lua/script_host.hpp"
 
-// The count hook never fires inside a C function, and Lua runs finalizers (and a message
-// handler called for an error a hook raised) with hooks off. The
-// library functions that can work for long on small inputs are therefore wrapped: a check
-// charges their worst-case work to the instruction budget before they run, and finalizers are
-// refused. A wrapper then calls the original C function within its own call frame, so the
-// original's messages name the function and the script line exactly as before.
+// The count hook never fires inside a C function, and Lua runs finalizers (and the message
+// handler of an error a hook raised) with hooks off. So the library functions that can work for
+// long on small inputs are wrapped: a check charges their worst case to the instruction budget
+// before they run; finalizers are refused; xpcall's handler is skipped for the budget error. A
+// wrapper calls the original C function within its own call frame, so the original's messages
+// name the function and the script line exactly as before.
 
 namespace mathchan::lua {
 
