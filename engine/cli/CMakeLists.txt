@@ -9,6 +9,7 @@ add_executable(mathchan
   batch.cpp
   input_files.cpp
   log_session.cpp
+  read_options.cpp
   measure_command.cpp
   measure_table.cpp
   plot_command.cpp

@@ -19,8 +19,8 @@ thread_local unsigned t_reader_threads = 0;
 
 }  // namespace
 
-ReadOptions batch_read_options() {
-  ReadOptions options;
+ReadOptions batch_read_options(const ReadOptions& base) {
+  ReadOptions options = base;
   options.threads = t_reader_threads;
   return options;
 }

@@ -31,9 +31,9 @@ using BatchErrors = std::vector<std::optional<BatchError>>;
 [[nodiscard]] BatchErrors run_batch(const Context& context, const std::vector<std::string>& labels,
                                     unsigned jobs, const std::function<void(std::size_t)>& work);
 
-/// Options for reading a log inside run_batch's `work`: the reader's threads as
-/// reader_threads() gives them for that batch; the reader's defaults outside a batch.
-[[nodiscard]] ReadOptions batch_read_options();
+/// `base` (the command line's read options) for reading a log inside run_batch's `work`: the
+/// reader's threads as reader_threads() gives them for that batch; base's outside a batch.
+[[nodiscard]] ReadOptions batch_read_options(const ReadOptions& base);
 
 /// Prints each error as "mathchan: error: FILE: message" in input order (the file is not
 /// repeated when the message names it already); continuation lines are indented.

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "mathchan/log_io.hpp"
 #include "mathchan/registry.hpp"
 
 namespace mathchan::cli {
@@ -19,6 +20,8 @@ struct Context {
   std::ostream& err;  ///< progress and diagnostics
   bool quiet = false;
   bool verbose = false;
+  /// How every command reads logs: the global --producer, --convention, --unit, --time-column.
+  ReadOptions read_options;
 };
 
 /// Runs a parsed sub-command and returns the process exit code.

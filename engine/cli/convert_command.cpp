@@ -20,7 +20,7 @@ Command convert_command() {
                 ->required();
             app.add_flag("--no-unit-row", *no_units, "CSV output: no second row with the units");
             return [input, output, no_units, &context]() {
-              const Dataset dataset = read_log(*input);
+              const Dataset dataset = read_log(*input, context.read_options);
               WriteOptions options;
               options.csv_unit_row = !*no_units;
               options.inputs = {*input};

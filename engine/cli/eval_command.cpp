@@ -89,7 +89,7 @@ Command eval_command() {
               }
               options.strict = o->strict;
               options.path = evaluation_path_from_string(o->path);
-              Dataset log = read_log(o->log);
+              Dataset log = read_log(o->log, context.read_options);
               for (const auto& warning : log.metadata().warnings) {
                 if (!context.quiet) context.err << "mathchan: warning: " << warning << '\n';
               }

@@ -166,23 +166,18 @@ Command info_command() {
           [](CLI::App& app, Context& context) -> Action {
             auto files = std::make_shared<std::vector<std::string>>();
             auto json = std::make_shared<bool>(false);
-            auto producer = std::make_shared<std::string>();
             auto jobs = std::make_shared<unsigned>(0);
             app.add_option("FILE", *files, "Logs, folders or patterns to describe (.vbo, .csv)")
                 ->required();
             app.add_flag("--json", *json, "Print one JSON object per file, in a JSON array");
-            app.add_option("--producer", *producer,
-                           "Read with this producer profile (vbox, racebox, racechrono, aim, "
-                           "harrys, generic)");
             add_jobs_option(app, *jobs);
-            return [files, json, producer, jobs, &context]() {
+            return [files, json, jobs, &context]() {
               const auto inputs = expand_inputs(*files);
               std::vector<std::string> texts(inputs.size());
               std::vector<nlohmann::json> objects(inputs.size());
               const BatchErrors errors = run_batch(context, inputs, *jobs, [&](std::size_t i) {
-                ReadOptions options = batch_read_options();
-                options.producer = *producer;
-                const Dataset dataset = read_log(inputs[i], options);
+                const Dataset dataset =
+                    read_log(inputs[i], batch_read_options(context.read_options));
                 if (*json) {
                   objects[i] = to_json(dataset);
                 } else {

@@ -15,10 +15,10 @@ ChannelSet load_channel_set(const std::vector<std::string>& paths) {
 }
 
 LogSession::LogSession(const Registry& registry, const std::string& path,
-                       const ChannelSet& channels)
+                       const ChannelSet& channels, const ReadOptions& read)
     : path_(path) {
   for (const auto& file : channels.files) channel_paths_.push_back(file.path);
-  Dataset log = read_log(path, batch_read_options());
+  Dataset log = read_log(path, batch_read_options(read));
   reader_warnings_ = log.metadata().warnings;
   graph_ = std::make_unique<Graph>(registry, std::move(log), channels.files);
 }

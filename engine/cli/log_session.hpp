@@ -7,6 +7,7 @@
 #include "mathchan/channel_file.hpp"
 #include "mathchan/dataset.hpp"
 #include "mathchan/graph.hpp"
+#include "mathchan/log_io.hpp"
 #include "mathchan/registry.hpp"
 #include "mathchan/report.hpp"
 
@@ -24,9 +25,11 @@ struct ChannelSet {
 /// One log read and joined with the channel files' definitions.
 class LogSession {
  public:
-  /// Reads `path` and builds the channel graph of `channels` over it. Throws FileError for an
-  /// unreadable or malformed log, GraphError / ExpressionError for the definitions.
-  LogSession(const Registry& registry, const std::string& path, const ChannelSet& channels);
+  /// Reads `path` with `read` and builds the channel graph of `channels` over it. Throws
+  /// FileError for an unreadable or malformed log, GraphError / ExpressionError for the
+  /// definitions.
+  LogSession(const Registry& registry, const std::string& path, const ChannelSet& channels,
+             const ReadOptions& read);
 
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   /// An input channel or a defined one, evaluated on demand; GraphError with the nearest names.

@@ -12,6 +12,7 @@
 #include "mathchan/error.hpp"
 #include "mathchan/plugin.hpp"
 #include "mathchan/version.hpp"
+#include "read_options.hpp"
 #include "signal/register_signal.hpp"
 #include "vehicle/register_vehicle.hpp"
 
@@ -50,7 +51,7 @@ std::string parse_error_message(const CLI::App& app, const CLI::ParseError& e) {
 
 int run(int argc, char** argv) {
   mathchan::Registry registry;
-  mathchan::cli::Context context{registry, std::cout, std::cerr};
+  mathchan::cli::Context context{registry, std::cout, std::cerr, false, false, {}};
 
   CLI::App app{
       fmt::format("mathchan {}: maths channels, operators and test workflows for "
@@ -65,6 +66,8 @@ int run(int argc, char** argv) {
       ->type_name("DIR");
   app.add_flag("-q,--quiet", context.quiet, "Print only results and errors");
   app.add_flag("-v,--verbose", context.verbose, "Print more diagnostics on stderr");
+  mathchan::cli::ReadSettings read;
+  mathchan::cli::add_read_options(app, read);
   app.footer("Run 'mathchan COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
 
   std::vector<std::pair<CLI::App*, mathchan::cli::Action>> actions;
@@ -81,6 +84,7 @@ int run(int argc, char** argv) {
     return static_cast<int>(ExitCode::kUsage);
   }
 
+  context.read_options = mathchan::cli::read_options_from(read);
   register_builtins(registry);
   std::vector<std::string> folders = plugin_dirs;
   for (auto& folder : plugin_path_from_environment()) folders.push_back(std::move(folder));

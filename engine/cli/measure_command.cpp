@@ -42,7 +42,7 @@ struct MeasureResult {
 
 MeasureResult measure_one(const Context& context, const std::string& file,
                           const ChannelSet& channel_set, const MeasureOptions& o) {
-  LogSession session(context.registry, file, channel_set);
+  LogSession session(context.registry, file, channel_set, context.read_options);
   std::vector<ChannelPtr> channels = selected_channels(session, o.channels);
   MeasureResult result{file, select_window(context.registry, session, channels, o.window), {}, {}};
   result.rows = measure_channels(context.registry, channels, result.window.from, result.window.to,

@@ -133,7 +133,8 @@ Command plot_command() {
           const ChannelSet channel_set = load_channel_set(o->channel_files);
           std::vector<std::unique_ptr<LogSession>> sessions;
           for (const auto& log : logs) {
-            sessions.push_back(std::make_unique<LogSession>(context.registry, log, channel_set));
+            sessions.push_back(std::make_unique<LogSession>(context.registry, log, channel_set,
+                                                            context.read_options));
           }
           const bool several = logs.size() > 1;
           PlotOptions options;

@@ -96,7 +96,8 @@ void check_script_settings(const Registry& registry, const std::string& script,
 }
 
 ScriptOutcome run_checks(const Registry& registry, const std::string& script,
-                         const std::string& log, const std::vector<std::string>& set) {
+                         const std::string& log, const std::vector<std::string>& set,
+                         const ReadOptions& read) {
   ScriptOptions options;
   options.logs = {log};
   for (const auto& item : set) {
@@ -107,7 +108,9 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
     }
     options.set[item.substr(0, eq)] = item.substr(eq + 1);
   }
-  options.open_log = [](const std::string& path) { return read_log(path, batch_read_options()); };
+  options.open_log = [&read](const std::string& path) {
+    return read_log(path, batch_read_options(read));
+  };
   options.print = [](const std::string&) {};
   const ScriptReport report = run_script(script, registry, options);
   ScriptOutcome outcome;

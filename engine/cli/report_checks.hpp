@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mathchan/log_io.hpp"
 #include "mathchan/registry.hpp"
 #include "mathchan/report.hpp"
 #include "mathchan/script.hpp"
@@ -33,10 +34,11 @@ struct ScriptOutcome {
 void check_script_settings(const Registry& registry, const std::string& script,
                            const std::vector<std::string>& set);
 
-/// Runs `script` on `log` in the sandbox with `--set` values ("key=value"); ScriptError etc.
-/// propagate with their exit codes.
+/// Runs `script` on `log` (read with `read`) in the sandbox with `--set` values ("key=value");
+/// ScriptError etc. propagate with their exit codes.
 [[nodiscard]] ScriptOutcome run_checks(const Registry& registry, const std::string& script,
-                                       const std::string& log, const std::vector<std::string>& set);
+                                       const std::string& log, const std::vector<std::string>& set,
+                                       const ReadOptions& read);
 
 /// One line of the summary printed after a batch.
 struct SummaryRow {

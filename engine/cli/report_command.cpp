@@ -57,7 +57,8 @@ struct LogResult {
 LogResult process(const Context& context, const std::string& file, const ChannelSet& channel_set,
                   const ReportOptions& o) {
   LogResult r;
-  r.session = std::make_unique<LogSession>(context.registry, file, channel_set);
+  r.session =
+      std::make_unique<LogSession>(context.registry, file, channel_set, context.read_options);
   Dataset& dataset = r.session->dataset();
   r.section.name = file;
   r.section.dataset = &dataset;
@@ -74,7 +75,7 @@ LogResult process(const Context& context, const std::string& file, const Channel
   }
   r.provenance = r.session->provenance();
   if (!o.script.empty()) {
-    r.outcome = run_checks(context.registry, o.script, file, o.set);
+    r.outcome = run_checks(context.registry, o.script, file, o.set, context.read_options);
     r.section.checks = r.outcome.checks;
     r.section.verdict = r.outcome.passed ? "PASS" : "FAIL";
   }

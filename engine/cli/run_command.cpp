@@ -209,13 +209,16 @@ void add_to_report(ReportContent& content, const ScriptReport& report) {
   }
 }
 
-ScriptOptions script_options(const RunOptions& o, const std::vector<std::string>& logs) {
+ScriptOptions script_options(const RunOptions& o, const std::vector<std::string>& logs,
+                             const ReadOptions& read) {
   ScriptOptions options;
   options.logs = logs;
   options.set = parse_set(o.set);
   options.limits.max_instructions = o.max_instructions;
   options.limits.max_memory_bytes = o.max_memory_mib << 20;
-  options.open_log = [](const std::string& path) { return read_log(path, batch_read_options()); };
+  options.open_log = [&read](const std::string& path) {
+    return read_log(path, batch_read_options(read));
+  };
   options.write_log = [](const Dataset& dataset, const std::string& path) {
     write_log(dataset, path);
   };
@@ -245,7 +248,7 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
   const bool json_to_stdout = o.json == "-";
   const bool colour = !json_to_stdout && colour_on_stdout();
   const BatchErrors errors = run_batch(context, files, o.jobs, [&](std::size_t i) {
-    ScriptOptions options = script_options(o, {files[i]});
+    ScriptOptions options = script_options(o, {files[i]}, context.read_options);
     std::ostringstream printed;
     options.print = [&printed](const std::string& line) { printed << line << '\n'; };
     ScriptReport report = run_script(script, context.registry, options);
@@ -390,7 +393,7 @@ Command run_command() {
                 "script once per log\n",
                 logs.size());
           }
-          ScriptOptions options = script_options(*o, logs);
+          ScriptOptions options = script_options(*o, logs, context.read_options);
           const bool json_to_stdout = o->json == "-";
           std::ostream& printed = json_to_stdout ? context.err : context.out;
           options.print = [&printed](const std::string& line) { printed << line << '\n'; };

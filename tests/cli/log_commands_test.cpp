@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -107,4 +108,76 @@ TEST(CliConvert, RefusesToOverwriteItsInputAndUnknownFormats) {
   EXPECT_EQ(r.exit_code, 9);
   EXPECT_THAT(r.err, HasSubstr("unknown format '.xlsx'; name the output .vbo or .csv"));
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+nlohmann::json channel_json(const nlohmann::json& log, const std::string& name) {
+  for (const auto& c : log.at("channels")) {
+    if (c.at("name") == name) return c;
+  }
+  ADD_FAILURE() << "no channel " << name;
+  return {};
+}
+
+}  // namespace
+
+TEST(CliReadOptions, ConventionAndUnitOverridesReachTheReader) {
+  const auto r = run_cli({"info", "--json", fixture("vbox_quirks.vbo"), "--convention",
+                          "Temp=iso8855", "--unit", "Temp=K", "--convention", "YawRate=none"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto log = nlohmann::json::parse(r.out).at(0);
+  EXPECT_EQ(channel_json(log, "Temp").at("convention"), "iso8855");
+  EXPECT_EQ(channel_json(log, "Temp").at("unit"), "K");
+  EXPECT_EQ(channel_json(log, "YawRate").at("convention"), "none");
+  const auto plain = run_cli({"info", "--json", fixture("vbox_quirks.vbo")});
+  EXPECT_EQ(channel_json(nlohmann::json::parse(plain.out).at(0), "YawRate").at("convention"),
+            "clockwise");
+}
+
+TEST(CliReadOptions, ProducerBeforeTheCommandAndInAScriptBatch) {
+  const auto r = run_cli({"--producer", "racebox", "info", "--json", fixture("vbox_quirks.vbo")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto log = nlohmann::json::parse(r.out).at(0);
+  EXPECT_EQ(log.at("producer"), "racebox");
+  EXPECT_EQ(channel_json(log, "YawRate").at("convention"), "none");  // no RaceBox rule for it
+  // The logs a script opens are read the same way.
+  const std::string dir = mathchan::test::make_temp_dir();
+  const std::string script = dir + "/convention.lua";
+  {
+    std::ofstream out(script);
+    out << "local log = mathchan.open(1)\n"
+           "mathchan.value('clockwise', log:channel('YawRate').convention == 'clockwise' and 1 "
+           "or 0)\n";
+  }
+  const auto run = run_cli(
+      {"run", script, fixture("vbox_quirks.vbo"), "--json", "-", "--convention", "YawRate=none"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out).at("values").at("clockwise").at("value"), 0.0);
+  const auto plain = run_cli({"run", script, fixture("vbox_quirks.vbo"), "--json", "-"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(nlohmann::json::parse(plain.out).at("values").at("clockwise").at("value"), 1.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliReadOptions, MalformedOrUnknownOverridesAreUsageErrors) {
+  auto r = run_cli({"info", fixture("vbox_quirks.vbo"), "--convention", "Temp"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("mathchan: error: --convention 'Temp' is not CHANNEL=VALUE; write "
+                               "e.g. --convention Steering_Angle=iso8855"));
+  r = run_cli({"info", fixture("vbox_quirks.vbo"), "--convention", "Temp=left"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--convention 'Temp=left': unknown sign convention 'left'; use "
+                               "one of: none, iso8855, compass, clockwise, right-positive"));
+  r = run_cli({"info", fixture("vbox_quirks.vbo"), "--producer", "garmin"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown producer 'garmin'; use one of: vbox, racebox"));
+}
+
+TEST(CliReadOptions, AnOverrideMatchingNoColumnIsAWarningWithTheNearestNames) {
+  const auto r = run_cli({"measure", fixture("vbox_quirks.vbo"), "--channels", "velocity",
+                          "--convention", "YawRat=clockwise"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("vbox_quirks.vbo: the sign convention given for channel 'YawRat' "
+                               "matches no column (did you mean 'YawRate'?)"));
 }

@@ -61,18 +61,32 @@ void make_names_unique(std::vector<ColumnSpec>& specs, FileMetadata& meta) {
   }
 }
 
-void apply_overrides(std::vector<ColumnSpec>& specs, const ReadOptions& options) {
+void apply_overrides(std::vector<ColumnSpec>& specs, const ReadOptions& options,
+                     FileMetadata& meta) {
+  std::set<std::string> used;
   for (auto& spec : specs) {
     for (const auto& key : {spec.info.name, spec.info.original_name}) {
       if (const auto it = options.conventions.find(key); it != options.conventions.end()) {
         spec.info.convention = it->second;
         spec.info.attributes["profile"] = "override";
+        used.insert(key);
       }
       if (const auto it = options.units.find(key); it != options.units.end()) {
         spec.info.unit = it->second;
+        used.insert(key);
       }
     }
   }
+  std::vector<std::string> names;
+  for (const auto& spec : specs) names.push_back(spec.info.name);
+  auto check = [&](const std::string& key, const char* what) {
+    if (used.contains(key)) return;
+    meta.warnings.push_back(fmt::format("{}: the {} given for channel '{}' matches no column{}",
+                                        meta.source_path, what, key,
+                                        did_you_mean(nearest_names(key, names))));
+  };
+  for (const auto& [key, value] : options.conventions) check(key, "sign convention");
+  for (const auto& [key, value] : options.units) check(key, "unit");
 }
 
 std::string unique_name(const Dataset& dataset, const std::string& wanted, FileMetadata& meta) {
@@ -184,7 +198,7 @@ std::vector<Dataset> build_datasets(Table table, const ReadOptions& options) {
   }
   make_names_unique(table.specs, meta);
   apply_profile(meta.producer, table.specs);
-  apply_overrides(table.specs, options);
+  apply_overrides(table.specs, options, meta);
   for (auto& spec : table.specs) {
     if (spec.shape.decimals > 0 || spec.shape.exponent) {
       spec.info.attributes["decimals"] = std::to_string(spec.shape.decimals);
