@@ -1,5 +1,7 @@
 #include "block_program.hpp"
 
+#include "huge_pages.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -158,6 +160,7 @@ void BlockProgram::run(const std::vector<const double*>& inputs, std::vector<dou
                                     ? &avx2::run_block
                                     : &baseline::run_block;
   out.reserve(out.size() + n);
+  advise_huge_pages(out);
   const std::size_t depth = std::max<std::size_t>(depth_, 1);
   std::unique_ptr<double[]> storage(new double[depth * kBlock]);
   std::vector<BlockSlot> stack(depth);

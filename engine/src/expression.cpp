@@ -13,6 +13,7 @@
 
 #include "block_program.hpp"
 #include "expression_functions.hpp"
+#include "huge_pages.hpp"
 
 namespace mathchan {
 
@@ -496,6 +497,8 @@ std::vector<double> Expression::evaluate(std::span<const std::span<const double>
     throw ExpressionError(
         fmt::format("'{}': {} samples are more than muparser can take", m.text, size));
   }
+  out.reserve(size);
+  advise_huge_pages(out);
   out.resize(size);
   std::lock_guard lock(m.mutex);
   try {

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "huge_pages.hpp"
 #include "mathchan/units.hpp"
 
 namespace mathchan {
@@ -470,8 +471,10 @@ struct Graph::Impl {
       throw GraphError(fmt::format("{}: cannot read channel '{}' as '{}': {}", node.where.str(),
                                    channel->name(), node.unit, e.what()));
     }
-    std::vector<double> values(channel->values().begin(), channel->values().end());
-    for (double& v : values) v = conversion.apply(v);
+    std::vector<double> values;
+    values.reserve(channel->size());
+    advise_huge_pages(values);
+    for (const double v : channel->values()) values.push_back(conversion.apply(v));
     return Channel::create(std::move(info), channel->time_base(), std::move(values));
   }
 

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "huge_pages.hpp"
 #include "io/text.hpp"
 #include "mathchan/error.hpp"
 
@@ -301,7 +302,11 @@ ParsedRows parse_rows(const MappedFile& file, std::size_t begin, std::size_t end
     std::vector<std::exception_ptr> errors(threads);
     auto allocate = [&](unsigned k) {
       try {
-        for (std::size_t c = k; c < n; c += threads) result.columns[c].resize(total);
+        for (std::size_t c = k; c < n; c += threads) {
+          result.columns[c].reserve(total);
+          advise_huge_pages(result.columns[c]);
+          result.columns[c].resize(total);
+        }
         if (k == 0 && layout.time_column < n) result.time_of_day.resize(total);
       } catch (...) {
         errors[k] = std::current_exception();
