@@ -71,6 +71,10 @@ if #mathchan.inputs == 0 then
   error("give one log with both speed phases or two logs, e.g. 'mathchan run " ..
         mathchan.script .. " run.vbo'")
 end
+if #mathchan.inputs > 2 then
+  error(#mathchan.inputs .. " logs are one test here, which takes one log with both speed " ..
+        "phases or two logs (one per phase); to check each log on its own add --each")
+end
 
 local logs = {}
 for i = 1, #mathchan.inputs do logs[i] = mathchan.open(i) end

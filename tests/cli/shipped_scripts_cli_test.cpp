@@ -246,6 +246,16 @@ TEST_F(ShippedScript, EceR79TakesEachPhaseFromTheLogThatHasIt) {
   EXPECT_NEAR(r.value("delta_R"), sim.summary.at("R25_minus_R5").value, 0.05);
 }
 
+TEST_F(ShippedScript, EceR79RefusesMoreThanTwoLogsInOneRun) {
+  const std::string log = dir_ + "/trailer.vbo";
+  mathchan::write_log(mathchan::simulate("un_r79_trailer", SimParams{{"rate", 10.0}}).log, log);
+  const auto r = run_cli({"run", script_path("ece_r79_trailer_circle"), log, log, log});
+  EXPECT_EQ(r.exit_code, 8);
+  EXPECT_THAT(r.err, HasSubstr("3 logs are one test here, which takes one log with both speed "
+                               "phases or two logs (one per phase); to check each log on its "
+                               "own add --each"));
+}
+
 // A log that lacks what the chosen method needs is a script error (exit code 8) that names the
 // missing channel and what to give instead.
 TEST_F(ShippedScript, MissingChannelsAreNamed) {

@@ -609,3 +609,17 @@ TEST(VboReader, OpticalLateralVelocityIsPositiveLeftAndCanSteeringHasNoConventio
   EXPECT_DOUBLE_EQ(d.at("V_Q")->values()[1], 1.6);
   std::filesystem::remove_all(dir);
 }
+
+TEST(VboReaderBadInput, FileCutInsideItsFirstRow) {
+  const std::string dir = mathchan::test::make_temp_dir();
+  const std::string path = dir + "/cut.vbo";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "[header]\r\nsatellites\r\ntime\r\nlatitude\r\nlongitude\r\nvelocity kmh\r\n\r\n"
+           "[column names]\r\nsats time lat long velocity\r\n\r\n[data]\r\n008 120000.00 +3120.0";
+  }
+  EXPECT_EQ(message_of(path), path +
+                                  ":12:22: row ends after 3 of 5 fields; expected 5 fields per "
+                                  "row as in the column names (is the file truncated?)");
+  std::filesystem::remove_all(dir);
+}

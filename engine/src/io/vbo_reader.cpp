@@ -200,18 +200,20 @@ Header parse_header(std::string_view text, bool quoted_csv) {
   return h;
 }
 
-// The fields of the first data row, as texts.
+// The fields of the first data row, as texts, with the row's length in bytes.
 std::vector<std::string> first_row_fields(std::string_view data, bool quoted_csv,
-                                          std::size_t& line_offset) {
+                                          std::size_t& line_offset, std::size_t& length) {
   LineReader reader(data);
   Line line;
   line_offset = 0;
+  length = 0;
   while (reader.next(line)) {
     if (trim(line.text).empty()) {
       ++line_offset;
       continue;
     }
     std::vector<std::string> out;
+    length = line.text.size();
     if (quoted_csv) {
       out = split_csv(line.text);
       while (!out.empty() && trim(out.back()).empty()) out.pop_back();
@@ -369,14 +371,23 @@ Table read_vbo_table(const MappedFile& file, const std::string& path, const Read
   }
 
   std::size_t skipped = 0;
+  std::size_t first_length = 0;
   const std::vector<std::string> first =
-      first_row_fields(text.substr(h.data_offset), quoted_csv, skipped);
+      first_row_fields(text.substr(h.data_offset), quoted_csv, skipped, first_length);
   if (first.empty()) {
     throw FileError::Malformed(SourceLocation{path, h.data_line, 0},
                                "[data] has no rows (is the file truncated?)",
                                "at least one row of numbers after [data]");
   }
   const std::size_t n = first.size();
+  // A first row shorter than both name lists is cut short, not a file with fewer columns.
+  if (h.column_names && h.column_names->size() > n && h.long_names.size() > n) {
+    const std::size_t expected = std::min(h.column_names->size(), h.long_names.size());
+    throw FileError::Malformed(
+        SourceLocation{path, h.data_line + skipped, first_length + 1},
+        fmt::format("row ends after {} of {} fields", n, expected),
+        fmt::format("{} fields per row as in the column names (is the file truncated?)", expected));
+  }
 
   // Names: [column names] when it matches the rows, else [header], else generic names.
   std::vector<std::string> short_names;
