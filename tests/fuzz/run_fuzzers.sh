@@ -3,9 +3,9 @@
 #   tests/fuzz/run_fuzzers.sh [SECONDS] [TARGET...]
 # SECONDS per target (default 600); TARGETs from: log_reader channel_file expression lua_script
 # (default all). Each target runs in one process (one core), starting from tests/fuzz/corpus/
-# <target>/. New inputs that add coverage are merged into that folder (minimised, at most
-# MAX_LEN bytes each); every crash, leak, timeout or out-of-memory input is copied into
-# tests/fuzz/crashes/<target>/, where ctest replays it from then on (FuzzReplay.*).
+# <target>/. New inputs that reach new code are merged into that folder (at most 8 KB each);
+# every crash, leak, timeout or out-of-memory input is copied into tests/fuzz/crashes/<target>/,
+# where ctest replays it from then on (FuzzReplay.*).
 # Exit status 1 when a target found something. Environment: BUILD_DIR (default build-fuzz).
 set -euo pipefail
 
@@ -52,8 +52,10 @@ for target in "${targets[@]}"; do
     -artifact_prefix="$work/artifacts/" "$work/new" "$fuzz_dir/corpus/$target" \
     > "$work/log.txt" 2>&1 || status=$?
   grep -E "^#[0-9]+: cov:" "$work/log.txt" | tail -n 1 >&2 || true
-  # Keep only the new inputs that add coverage to the stored corpus.
-  "$build_dir/bin/${target}_fuzzer" -merge=1 -timeout=10 -max_len="$(max_len "$target")" \
+  # Keep only the new inputs that reach code the stored corpus does not (edges, not hit counts,
+  # so the stored corpus stays small).
+  "$build_dir/bin/${target}_fuzzer" -merge=1 -use_counters=0 -use_value_profile=0 -timeout=10 \
+    -max_len="$(max_len "$target")" \
     "$fuzz_dir/corpus/$target" "$work/new" > "$work/merge.txt" 2>&1 || true
   for artifact in "$work"/artifacts/*; do
     [ -e "$artifact" ] || continue
