@@ -89,6 +89,27 @@ def med(xs):
     return statistics.median(xs)
 
 
+BUSY_LOOP = "x = 0\nfor i in range(20_000_000):\n    x += i * i\n"
+
+
+def machine_parallelism(runs=3):
+    """How much two CPU-bound processes gain over one on this machine: the ceiling of any
+    --jobs 2 speed-up (2.0 on two free cores; less on shared or hyper-threaded ones)."""
+    cmd = [sys.executable, "-c", BUSY_LOOP]
+    gains = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        subprocess.run(cmd, check=True)
+        alone = time.perf_counter() - start
+        start = time.perf_counter()
+        procs = [subprocess.Popen(cmd) for _ in range(2)]
+        for proc in procs:
+            proc.wait()
+        together = time.perf_counter() - start
+        gains.append(2.0 * alone / together)
+    return med(gains)
+
+
 def report(a, b, ratios, extra=""):
     print(f"  {a.name:<34} median {med(a.wall):7.3f} s  (min {min(a.wall):.3f}, max "
           f"{max(a.wall):.3f})  cpu {med(a.cpu):6.2f} s  peak {max(a.peak):7.1f} MiB")
@@ -287,6 +308,8 @@ def main():
               f"{min(ratios):.2f}, max {max(ratios):.2f})")
         print(f"  speed-up of two cores over one core (taskset) {med(core_ratios):.2f}x  (min "
               f"{min(core_ratios):.2f}, max {max(core_ratios):.2f})  [{load()}]")
+        print(f"  the machine itself: two busy-loop processes do {machine_parallelism():.2f}x the "
+              f"work of one in the same time (2.00x on two free cores)  [{load()}]")
     finally:
         if not a.work:
             shutil.rmtree(work, ignore_errors=True)
