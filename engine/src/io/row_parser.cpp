@@ -149,7 +149,7 @@ void parse_chunk(std::string_view text, Chunk& chunk, const RowLayout& layout,
   std::size_t line = chunk.first_line;
   std::size_t blanks = 0;
   std::size_t released = chunk.begin;
-  constexpr std::size_t kReleaseStep = std::size_t{8} << 20;
+  constexpr std::size_t kReleaseStep = std::size_t{2} << 20;
   while (p < stop) {
     const char* nl =
         static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(stop - p)));
@@ -268,7 +268,7 @@ ParsedRows parse_rows(const MappedFile& file, std::size_t begin, std::size_t end
   // Windows of the mapping are released as soon as they are counted, so the text is never
   // resident in full next to the values.
   auto count_lines = [text, &file](std::size_t from, std::size_t to, std::size_t& count) {
-    constexpr std::size_t kWindow = std::size_t{8} << 20;
+    constexpr std::size_t kWindow = std::size_t{2} << 20;
     std::size_t newlines = 0;
     for (std::size_t window = from; window < to; window += kWindow) {
       const std::string_view part = text.substr(window, std::min(kWindow, to - window));
