@@ -89,6 +89,18 @@ void write_rows(std::ostream& out, std::size_t rows,
 
 /// The channels a writer puts in a file: everything but the reader's derived standard
 /// channels, all on one time base. Throws OutputError otherwise.
+// Each channel's number format, worked out once, and its values.
+std::pair<std::vector<ValueFormat>, std::vector<std::span<const double>>> columns_to_write(
+    const std::vector<ChannelPtr>& channels) {
+  std::vector<ValueFormat> formats;
+  std::vector<std::span<const double>> values;
+  for (const auto& c : channels) {
+    formats.push_back(value_format(c->info()));
+    values.push_back(c->values());
+  }
+  return {std::move(formats), std::move(values)};
+}
+
 std::vector<ChannelPtr> channels_to_write(const Dataset& dataset, std::string_view format) {
   std::vector<ChannelPtr> out;
   for (const auto& channel : dataset.channels()) {
@@ -166,12 +178,9 @@ void write_vbo(const Dataset& dataset, std::ostream& out, const WriteOptions& op
   for (std::size_t i = 0; i < short_names.size(); ++i) out << (i ? " " : "") << short_names[i];
   out << "\r\n\r\n[data]\r\n";
   const double utc = time->utc_start().value_or(0.0);
-  std::vector<ValueFormat> formats;
-  std::vector<std::span<const double>> values;
-  for (const auto& c : channels) {
-    formats.push_back(value_format(c->info()));
-    values.push_back(c->values());
-  }
+  const auto columns = columns_to_write(channels);
+  const auto& formats = columns.first;
+  const auto& values = columns.second;
   write_rows(out, time->size(), [&](std::size_t r, std::string& row) {
     const std::size_t start = row.size();
     if (!has_time) {
@@ -207,12 +216,9 @@ void write_csv(const Dataset& dataset, std::ostream& out, const WriteOptions& op
     out << "\n";
   }
   const TimeBasePtr& time = channels.front()->time_base();
-  std::vector<ValueFormat> formats;
-  std::vector<std::span<const double>> values;
-  for (const auto& c : channels) {
-    formats.push_back(value_format(c->info()));
-    values.push_back(c->values());
-  }
+  const auto columns = columns_to_write(channels);
+  const auto& formats = columns.first;
+  const auto& values = columns.second;
   write_rows(out, time->size(), [&](std::size_t r, std::string& row) {
     append_value(row, ValueFormat{}, (*time)[r]);
     for (std::size_t c = 0; c < values.size(); ++c) {
