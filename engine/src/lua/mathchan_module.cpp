@@ -24,7 +24,7 @@ constexpr const char* kLogType = "mathchan.Log";
 
 using DatasetPtr = std::shared_ptr<Dataset>;
 
-// ---- text helpers
+// Text helpers.
 
 std::string field_string(lua_State* L, int table, const char* key, std::string fallback = "") {
   lua_getfield(L, table, key);
@@ -56,7 +56,7 @@ std::optional<double> field_number(lua_State* L, int table, const char* key) {
 
 std::string format_number(double v) { return fmt::format("{:.6g}", v); }
 
-// ---- file access: only paths named on the command line
+// File access: only paths named on the command line.
 
 std::filesystem::path canonical(const std::string& path) {
   std::error_code ec;
@@ -103,7 +103,7 @@ IncludeCheck include_check(const ScriptHost& h, const std::string& path) {
   };
 }
 
-// ---- logs
+// Logs.
 
 int log_gc(lua_State* L) {
   static_cast<DatasetPtr*>(luaL_checkudata(L, 1, kLogType))->~DatasetPtr();
@@ -313,7 +313,7 @@ int mathchan_open(lua_State* L) {
   return 1;
 }
 
-// ---- channels from Lua tables
+// Channels from Lua tables.
 
 std::vector<double> check_numbers(lua_State* L, int index, const char* what) {
   luaL_checktype(L, index, LUA_TTABLE);
@@ -362,7 +362,7 @@ int mathchan_channel(lua_State* L) {
   return 1;
 }
 
-// ---- operators
+// Operators.
 
 std::map<std::string, ParamValue, std::less<>> check_params(lua_State* L, int index,
                                                             const std::string& op) {
@@ -491,7 +491,7 @@ int mathchan_operators(lua_State* L) {
   return 1;
 }
 
-// ---- windows
+// Windows.
 
 int mathchan_window(lua_State* L) {
   const double from = luaL_checknumber(L, 1);
@@ -579,7 +579,7 @@ int mathchan_laps(lua_State* L) {
   return 1;
 }
 
-// ---- results
+// Results.
 
 // mathchan.value(name, value [, unit [, description]]) or mathchan.value{name=, value=, unit=}
 int mathchan_value(lua_State* L) {
@@ -770,7 +770,7 @@ int mathchan_measure(lua_State* L) {
   return 1;
 }
 
-// ---- outputs
+// Outputs.
 
 // mathchan.write_text(path, text): path must be an 'output' parameter given with --set
 int mathchan_write_text(lua_State* L) {
@@ -828,7 +828,7 @@ int script_print(lua_State* L) {
   return 0;
 }
 
-// ---- parameters
+// Parameters.
 
 ScriptParamType param_type(const std::string& text, const std::string& name) {
   for (const auto type :
