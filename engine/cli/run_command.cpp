@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -27,6 +29,21 @@
 namespace mathchan::cli {
 
 namespace {
+
+// A limit given on the command line: a whole number above 0, said in words when it is not.
+CLI::Validator positive_count(const char* what) {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+        if (ec != std::errc() || ptr != end || value == 0) {
+          return fmt::format("expected a whole number of {} above 0, got '{}'", what, text);
+        }
+        return "";
+      },
+      "POSITIVE");
+}
 
 struct RunOptions {
   std::vector<std::string> positional;  ///< SCRIPT LOG...
@@ -348,11 +365,11 @@ Command run_command() {
         app.add_option("--max-instructions", o->max_instructions,
                        "Stop the script after this many Lua instructions")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+            ->check(positive_count("instructions"));
         app.add_option("--max-memory", o->max_memory_mib,
                        "Stop the script when it uses more than this many MiB")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+            ->check(positive_count("MiB"));
         app.footer(
             "Logs named one by one are the inputs of one run; --each, a folder or a pattern runs "
             "the script once per log and ends with a summary table.\n"

@@ -56,3 +56,16 @@ TEST(CliBadInput, PluginFolderThatDoesNotExist) {
             "mathchan: warning: plugin folder 'no-such-folder' does not exist or is not a folder");
   EXPECT_EQ(r.exit_code, 0);
 }
+
+TEST(CliBadInput, ScriptLimitThatIsNotAPositiveWholeNumber) {
+  auto r = run_cli({"run", "x.lua", "--max-instructions", "many"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "mathchan: error: --max-instructions: expected a whole number of instructions above "
+            "0, got 'many'; 'mathchan run --help' lists the options\n");
+  r = run_cli({"run", "x.lua", "--max-memory", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-memory: expected a whole number of MiB above 0, got '0'"),
+            std::string::npos)
+      << r.err;
+}
