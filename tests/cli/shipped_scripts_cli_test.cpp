@@ -436,81 +436,66 @@ TEST_F(ShippedScript, Iso7401LimitFailsTheCheck) {
   EXPECT_TRUE(checks[1].at("pass").get<bool>());
 }
 
-class Iso4138 : public ShippedScript, public ::testing::WithParamInterface<std::string> {};
+// An ISO 4138 run in direction GetParam() (default sensor noise: 0.1 deg/s gyro bias, 0.5 %
+// scale error; antenna 0.5 m behind the CoG) and the script's gradients against the
+// single-track model's closed forms in the simulator's summary: within 2 %, the steering
+// gradients within 0.5 % when the script is given the gyro's calibration. The sideslip gradient
+// is limited by the GPS heading noise, about 1 % (one sigma) over the run's points.
+class Iso4138Run : public ShippedScript, public ::testing::WithParamInterface<std::string> {
+ protected:
+  SimulationResult simulate_run(const std::string& scenario) {
+    return mathchan::simulate(scenario, SimParams{{"direction", GetParam()},
+                                                  {"dual_antenna", 1.0},
+                                                  {"antenna_x", -0.5},
+                                                  {"antenna_y", 0.0}});
+  }
 
-// ISO 4138 on a simulated constant-radius run (default sensor noise: 0.1 deg/s gyro bias, 0.5 %
-// scale error; antenna 0.5 m behind the CoG) against the single-track model's closed-form
-// gradients in the simulator's summary: within 2 %; the steering gradients within 0.5 % when the
-// script is given the gyro's calibration.
-TEST_P(Iso4138, GradientsMatchTheSimulatorTruth) {
-  const auto sim =
-      mathchan::simulate("iso4138_constant_radius", SimParams{{"direction", GetParam()},
-                                                              {"dual_antenna", 1.0},
-                                                              {"antenna_x", -0.5},
-                                                              {"antenna_y", 0.0}});
-  for (const bool calibrated : {false, true}) {
-    std::vector<std::string> set{"cog_dx=0.5"};
-    if (calibrated) {
-      set.push_back("gyro_bias=0.1");
-      set.push_back("gyro_scale_error=0.005");
-    }
-    const auto r = run("iso4138_steady_state", sim, set);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    for (const char* name :
-         {"steering_wheel_angle_gradient", "understeer_gradient", "sideslip_gradient"}) {
-      const double truth = sim.summary.at(name).value;
-      // The sideslip gradient is limited by the GPS heading noise (0.3 deg per sample at
-      // 20 km/h), about 1 % (one sigma) over the run's points.
-      const bool steering = std::string(name) != "sideslip_gradient";
-      const double tolerance = calibrated && steering ? 0.005 : 0.02;
-      EXPECT_NEAR(r.value(name), truth, tolerance * std::abs(truth))
-          << name << " [" << sim.summary.at(name).unit << "] calibrated " << calibrated;
-      std::cout << fmt::format("[ measured ] ISO 4138 {} {}{}: {:.5g} vs {:.5g} ({:+.2f} %)\n",
-                               GetParam(), name, calibrated ? " (calibrated gyro)" : "",
-                               r.value(name), truth,
-                               100.0 * (r.value(name) - truth) / std::abs(truth));
+  void expect_gradients(const SimulationResult& sim, const std::vector<std::string>& settings,
+                        const std::string& label) {
+    for (const bool calibrated : {false, true}) {
+      std::vector<std::string> set = settings;
+      set.push_back("cog_dx=0.5");
+      if (calibrated) {
+        set.push_back("gyro_bias=0.1");
+        set.push_back("gyro_scale_error=0.005");
+      }
+      const auto r = run("iso4138_steady_state", sim, set);
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      for (const char* name :
+           {"steering_wheel_angle_gradient", "understeer_gradient", "sideslip_gradient"}) {
+        const double truth = sim.summary.at(name).value;
+        const bool steering = std::string(name) != "sideslip_gradient";
+        const double tolerance = calibrated && steering ? 0.005 : 0.02;
+        EXPECT_NEAR(r.value(name), truth, tolerance * std::abs(truth))
+            << name << " [" << sim.summary.at(name).unit << "] calibrated " << calibrated;
+        std::cout << fmt::format("[ measured ] ISO 4138 {}{} {}{}: {:.5g} vs {:.5g} ({:+.2f} %)\n",
+                                 label, GetParam(), name, calibrated ? " (calibrated gyro)" : "",
+                                 r.value(name), truth,
+                                 100.0 * (r.value(name) - truth) / std::abs(truth));
+      }
     }
   }
+};
+
+class Iso4138 : public Iso4138Run {};
+
+// A constant-radius run (speed raised slowly).
+TEST_P(Iso4138, GradientsMatchTheSimulatorTruth) {
+  expect_gradients(simulate_run("iso4138_constant_radius"), {}, "");
 }
 
 INSTANTIATE_TEST_SUITE_P(BothDirections, Iso4138, ::testing::Values("left", "right"));
 
-class Iso4138ConstantSpeed : public ShippedScript,
-                             public ::testing::WithParamInterface<std::string> {};
+class Iso4138ConstantSpeed : public Iso4138Run {};
 
-// ISO 4138 method=constant_speed on a simulated constant-speed run at 100 km/h (curvature raised
-// slowly; default sensor noise; antenna 0.5 m behind the CoG) against the single-track model's
-// closed forms in the simulator's summary. The uncalibrated gyro's 0.5 % scale error moves the
-// understeer gradient by 0.5 % of (L/V^2 + K), 1.1 % of K: within 2 %. With the calibration the
-// steering gradients are within 0.5 % (the yaw rate leads V kappa by the sideslip rate of the
-// rise, about 0.1 %), the sideslip gradient within 2 % (GPS heading noise). The constant-radius
-// evaluation of the same run misses the Ackermann term L/V^2 of the understeer gradient.
+// method=constant_speed on a constant-speed run at 100 km/h (curvature raised slowly). The
+// uncalibrated gyro's 0.5 % scale error moves the understeer gradient by 0.5 % of (L/V^2 + K),
+// 1.1 % of K: within 2 %. With the calibration the yaw rate still leads V kappa by the sideslip
+// rate of the rise, about 0.1 %. The constant-radius evaluation of the same run misses the
+// Ackermann term L/V^2 of the understeer gradient.
 TEST_P(Iso4138ConstantSpeed, GradientsMatchTheSimulatorTruth) {
-  const auto sim = mathchan::simulate("iso4138_constant_speed", SimParams{{"direction", GetParam()},
-                                                                          {"dual_antenna", 1.0},
-                                                                          {"antenna_x", -0.5},
-                                                                          {"antenna_y", 0.0}});
-  for (const bool calibrated : {false, true}) {
-    std::vector<std::string> set{"method=constant_speed", "cog_dx=0.5"};
-    if (calibrated) {
-      set.push_back("gyro_bias=0.1");
-      set.push_back("gyro_scale_error=0.005");
-    }
-    const auto r = run("iso4138_steady_state", sim, set);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    for (const char* name :
-         {"steering_wheel_angle_gradient", "understeer_gradient", "sideslip_gradient"}) {
-      const double truth = sim.summary.at(name).value;
-      const bool steering = std::string(name) != "sideslip_gradient";
-      const double tolerance = calibrated && steering ? 0.005 : 0.02;
-      EXPECT_NEAR(r.value(name), truth, tolerance * std::abs(truth))
-          << name << " [" << sim.summary.at(name).unit << "] calibrated " << calibrated;
-      std::cout << fmt::format(
-          "[ measured ] ISO 4138 constant speed {} {}{}: {:.5g} vs {:.5g} ({:+.2f} %)\n",
-          GetParam(), name, calibrated ? " (calibrated gyro)" : "", r.value(name), truth,
-          100.0 * (r.value(name) - truth) / std::abs(truth));
-    }
-  }
+  const auto sim = simulate_run("iso4138_constant_speed");
+  expect_gradients(sim, {"method=constant_speed"}, "constant speed ");
   const auto radius =
       run("iso4138_steady_state", sim, {"cog_dx=0.5", "gyro_bias=0.1", "gyro_scale_error=0.005"});
   const double with_ackermann =
