@@ -94,6 +94,9 @@ struct Graph::Impl {
   std::map<std::string, Node, std::less<>> nodes;
   std::vector<std::string> order;
   std::map<std::string, Cached, std::less<>> cache;
+  // Cache key -> the node whose cached value was computed under it (checked on use: that node
+  // may have been recomputed since).
+  std::map<std::string, std::string, std::less<>> computed_under;
   std::vector<std::string> warnings;
   std::set<std::string> warned;
   std::size_t evaluations = 0;
@@ -426,6 +429,7 @@ struct Graph::Impl {
     ChannelPtr result = compute(node, children);
     ++evaluations;
     cached = Cached{key, result, next_serial++};
+    computed_under[key] = id;
     memo[id] = {cached.value, cached.serial};
     return memo[id];
   }
@@ -435,10 +439,10 @@ struct Graph::Impl {
   // once. Channel nodes are not shared: each carries its own name and provenance.
   const Cached* shared_value(const std::string& id, const Node& node, const std::string& key) {
     if (node.kind == Kind::kChannel) return nullptr;
-    for (const auto& [other, entry] : cache) {
-      if (other != id && entry.value && entry.key == key) return &entry;
-    }
-    return nullptr;
+    const auto it = computed_under.find(key);
+    if (it == computed_under.end() || it->second == id) return nullptr;
+    const Cached& entry = cache.at(it->second);
+    return entry.value && entry.key == key ? &entry : nullptr;
   }
 
   ChannelPtr compute(const Node& node, const std::vector<ChannelPtr>& children) {
