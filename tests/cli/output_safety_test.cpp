@@ -105,11 +105,18 @@ TEST_F(OutputSafety, KillDuringAWriteLeavesTheOldFileOrTheWholeNewOne) {
 
   int killed = 0;
   constexpr int kKills = 24;
+  // Runs get faster or slower with the machine's load: a run that ended before its kill
+  // shortens the later delays, so the kills stay spread over runs that are still going.
+  int scale_percent = 100;
   for (int k = 0; k < kKills; ++k) {
     std::ofstream(target, std::ios::binary | std::ios::trunc) << "old contents\n";
     // Spread the kills over the whole run, the last ones near its end where the write is.
-    const auto delay = run_time * (k + 1) / (kKills + 2);
-    if (kill_after({"-q", "run", script_, "--json", target}, delay)) ++killed;
+    const auto delay = run_time * scale_percent / 100 * (k + 1) / (kKills + 2);
+    if (kill_after({"-q", "run", script_, "--json", target}, delay)) {
+      ++killed;
+    } else {
+      scale_percent = scale_percent * 4 / 5;
+    }
     const std::string now = read(target);
     EXPECT_TRUE(now == "old contents\n" || now == complete)
         << "kill " << k << " after " << delay.count() << " ms left " << now.size() << " bytes";
