@@ -7,6 +7,7 @@ add_executable(mathchan
   convert_command.cpp
   simulate_command.cpp
   batch.cpp
+  diagnostics.cpp
   input_files.cpp
   log_session.cpp
   read_options.cpp

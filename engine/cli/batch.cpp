@@ -1,11 +1,11 @@
 #include "batch.hpp"
 
-#include <chrono>
 #include <exception>
 #include <ostream>
 
 #include <fmt/format.h>
 
+#include "diagnostics.hpp"
 #include "mathchan/error.hpp"
 #include "parallel.hpp"
 #include "terminal.hpp"
@@ -38,7 +38,8 @@ BatchErrors run_batch(const Context& context, const std::vector<std::string>& la
       unsigned value;
       ~Restore() { t_reader_threads = value; }
     } restore{outside};
-    const auto start = std::chrono::steady_clock::now();
+    const NotesAbove notes(progress);
+    const Stopwatch watch;
     try {
       work(i);
     } catch (const Error& e) {
@@ -47,11 +48,8 @@ BatchErrors run_batch(const Context& context, const std::vector<std::string>& la
       errors[i] = BatchError{static_cast<int>(ExitCode::kInternal),
                              fmt::format("internal error: {}; please report it", e.what())};
     }
-    if (context.verbose) {
-      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-      progress.print_line(fmt::format("mathchan: {}: {} in {:.3f} s", labels[i],
-                                      errors[i] ? "failed" : "done", took.count()));
-    }
+    note(context, fmt::format("{}: {} in {:.3f} s", labels[i], errors[i] ? "failed" : "done",
+                              watch.seconds()));
     progress.advance(labels[i]);
   });
   progress.finish();
@@ -63,17 +61,9 @@ void print_batch_errors(std::ostream& err, const std::vector<std::string>& label
   for (std::size_t i = 0; i < errors.size(); ++i) {
     if (!errors[i]) continue;
     const std::string& message = errors[i]->message;
-    std::string text = message.find(labels[i]) == std::string::npos
-                           ? fmt::format("{}: {}", labels[i], message)
-                           : message;
-    std::string indented;
-    for (char c : text) {
-      indented += c;
-      if (c == '\n') indented += "  ";
-    }
-    while (!indented.empty() && (indented.back() == ' ' || indented.back() == '\n'))
-      indented.pop_back();
-    err << "mathchan: error: " << indented << '\n';
+    err << labelled_message("error", message.find(labels[i]) == std::string::npos
+                                         ? fmt::format("{}: {}", labels[i], message)
+                                         : message);
   }
 }
 
@@ -81,11 +71,9 @@ void print_log_warnings(const Context& context, const std::string& file,
                         const std::vector<std::string>& warnings) {
   if (context.quiet) return;
   for (const auto& warning : warnings) {
-    if (warning.find(file) == std::string::npos) {
-      context.err << fmt::format("mathchan: warning: {}: {}\n", file, warning);
-    } else {
-      context.err << fmt::format("mathchan: warning: {}\n", warning);
-    }
+    context.err << labelled_message("warning", warning.find(file) == std::string::npos
+                                                   ? fmt::format("{}: {}", file, warning)
+                                                   : warning);
   }
 }
 

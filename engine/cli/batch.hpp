@@ -25,7 +25,8 @@ using BatchErrors = std::vector<std::optional<BatchError>>;
 
 /// Runs `work(i)` for every item on `--jobs` threads (job_count; 0 = every core), with a
 /// progress bar on `context.err` only when stderr is a terminal and `--quiet` is off; `labels`
-/// name the items (file names) in the bar. An exception escaping `work(i)` becomes item i's
+/// name the items (file names) in the bar. With -v, notes how long each item took; `work`'s own
+/// notes are written above the bar. An exception escaping `work(i)` becomes item i's
 /// error and the other items still run. The caller keeps results by index, so nothing it prints
 /// depends on the scheduling.
 [[nodiscard]] BatchErrors run_batch(const Context& context, const std::vector<std::string>& labels,
@@ -36,7 +37,7 @@ using BatchErrors = std::vector<std::optional<BatchError>>;
 [[nodiscard]] ReadOptions batch_read_options(const ReadOptions& base);
 
 /// Prints each error as "mathchan: error: FILE: message" in input order (the file is not
-/// repeated when the message names it already); continuation lines are indented.
+/// repeated when the message names it already), laid out by labelled_message().
 void print_batch_errors(std::ostream& err, const std::vector<std::string>& labels,
                         const BatchErrors& errors);
 

@@ -5,6 +5,7 @@
 
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "mathchan/log_io.hpp"
 
 namespace mathchan::cli {
@@ -20,14 +21,14 @@ Command convert_command() {
                 ->required();
             app.add_flag("--no-unit-row", *no_units, "CSV output: no second row with the units");
             return [input, output, no_units, &context]() {
-              const Dataset dataset = read_log(*input, context.read_options);
+              const Dataset dataset = read_input_log(context, *input);
               WriteOptions options;
               options.csv_unit_row = !*no_units;
               options.inputs = {*input};
-              write_log(dataset, *output, options);
+              write_output(context, *output, "log", [&] { write_log(dataset, *output, options); });
               if (!context.quiet) {
                 for (const auto& w : dataset.metadata().warnings) {
-                  context.err << "mathchan: warning: " << w << '\n';
+                  context.err << labelled_message("warning", w);
                 }
                 context.err << fmt::format("mathchan: wrote '{}' ({} channels, {} samples)\n",
                                            *output, dataset.size(),

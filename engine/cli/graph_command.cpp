@@ -1,11 +1,15 @@
+#include <map>
 #include <memory>
 #include <ostream>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
 #include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "mathchan/graph.hpp"
 #include "mathchan/log_io.hpp"
 
@@ -55,7 +59,22 @@ Command graph_command() {
                 options.constants.insert(parse_constant_assignment(text));
               }
               options.unresolved_as_inputs = true;
-              const Graph graph(context.registry, Dataset{}, load_channel_files(o->files), options);
+              std::vector<ChannelFile> files = read_channel_files(context, o->files);
+              const Stopwatch watch;
+              const Graph graph(context.registry, Dataset{}, std::move(files), options);
+              if (verbose(context)) {
+                const double seconds = watch.seconds();
+                std::map<std::string_view, std::size_t> kinds;
+                const auto all = graph.nodes();
+                for (const auto& node : all) ++kinds[kind_name(node.kind)];
+                std::string counts;
+                for (const auto& [kind, count] : kinds) {
+                  counts +=
+                      fmt::format("{}{}", counts.empty() ? "" : ", ", count_text(count, kind));
+                }
+                note(context, fmt::format("built the graph in {:.3f} s: {} ({})", seconds,
+                                          count_text(all.size(), "node"), counts));
+              }
               if (o->dot) {
                 context.out << graph.dot();
                 return 0;

@@ -10,6 +10,7 @@
 #include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "input_files.hpp"
 #include "mathchan/log_io.hpp"
 
@@ -176,8 +177,7 @@ Command info_command() {
               std::vector<std::string> texts(inputs.size());
               std::vector<nlohmann::json> objects(inputs.size());
               const BatchErrors errors = run_batch(context, inputs, *jobs, [&](std::size_t i) {
-                const Dataset dataset =
-                    read_log(inputs[i], batch_read_options(context.read_options));
+                const Dataset dataset = read_input_log(context, inputs[i]);
                 if (*json) {
                   objects[i] = to_json(dataset);
                 } else {

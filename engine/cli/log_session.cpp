@@ -2,38 +2,53 @@
 
 #include <fmt/format.h>
 
-#include "batch.hpp"
+#include "diagnostics.hpp"
 #include "mathchan/log_io.hpp"
 
 namespace mathchan::cli {
 
-ChannelSet load_channel_set(const std::vector<std::string>& paths) {
+ChannelSet load_channel_set(const Context& context, const std::vector<std::string>& paths) {
   ChannelSet set;
   set.paths = paths;
-  if (!paths.empty()) set.files = load_channel_files(paths);
+  if (!paths.empty()) set.files = read_channel_files(context, paths);
   return set;
 }
 
-LogSession::LogSession(const Registry& registry, const std::string& path,
-                       const ChannelSet& channels, const ReadOptions& read)
-    : path_(path) {
+LogSession::LogSession(const Context& context, const std::string& path, const ChannelSet& channels)
+    : context_(context), path_(path) {
   for (const auto& file : channels.files) channel_paths_.push_back(file.path);
-  Dataset log = read_log(path, batch_read_options(read));
+  Dataset log = read_input_log(context, path);
   reader_warnings_ = log.metadata().warnings;
-  graph_ = std::make_unique<Graph>(registry, std::move(log), channels.files);
+  graph_ = std::make_unique<Graph>(context.registry, std::move(log), channels.files);
+  for (auto& name : graph_->definitions()) defined_.insert(std::move(name));
 }
 
-ChannelPtr LogSession::channel(const std::string& name) { return graph_->channel(name); }
+ChannelPtr LogSession::channel(const std::string& name) {
+  const Stopwatch watch;
+  ChannelPtr channel = graph_->channel(name);
+  evaluation_seconds_ += watch.seconds();
+  if (defined_.contains(name)) requested_.insert(name);
+  return channel;
+}
 
 Dataset& LogSession::dataset() {
-  if (!evaluated_) evaluated_ = std::make_unique<Dataset>(graph_->evaluate());
+  if (!evaluated_) {
+    const Stopwatch watch;
+    evaluated_ = std::make_unique<Dataset>(graph_->evaluate());
+    evaluation_seconds_ += watch.seconds();
+    requested_.insert(defined_.begin(), defined_.end());
+  }
   return *evaluated_;
 }
 
 ChannelPtr LogSession::condition(const std::string& expression) {
   const std::string name = fmt::format("where_condition_{}", ++conditions_);
   graph_->set_definition(name, expression);
-  return graph_->channel(name);
+  const Stopwatch watch;
+  ChannelPtr channel = graph_->channel(name);
+  evaluation_seconds_ += watch.seconds();
+  requested_.insert(name);
+  return channel;
 }
 
 std::vector<std::string> LogSession::warnings() const {
@@ -48,6 +63,12 @@ std::vector<ProvenanceEntry> LogSession::provenance() const {
     entries.push_back({"channels", file, sha256_of_file(file)});
   }
   return entries;
+}
+
+void LogSession::note_evaluation() const {
+  if (requested_.empty() && graph_->evaluations() == 0) return;
+  cli::note_evaluation(context_, path_, requested_.size(), graph_->evaluations(),
+                       evaluation_seconds_);
 }
 
 }  // namespace mathchan::cli

@@ -1,9 +1,12 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "mathchan/channel_file.hpp"
 #include "mathchan/dataset.hpp"
 #include "mathchan/graph.hpp"
@@ -19,17 +22,17 @@ struct ChannelSet {
   std::vector<ChannelFile> files;  ///< parsed, includes first
 };
 
-/// Parses the -c files (FileError / ExpressionError with file:line:column).
-[[nodiscard]] ChannelSet load_channel_set(const std::vector<std::string>& paths);
+/// Parses the -c files (FileError / ExpressionError with file:line:column), noting each with -v.
+[[nodiscard]] ChannelSet load_channel_set(const Context& context,
+                                          const std::vector<std::string>& paths);
 
 /// One log read and joined with the channel files' definitions.
 class LogSession {
  public:
-  /// Reads `path` with `read` and builds the channel graph of `channels` over it. Throws
-  /// FileError for an unreadable or malformed log, GraphError / ExpressionError for the
-  /// definitions.
-  LogSession(const Registry& registry, const std::string& path, const ChannelSet& channels,
-             const ReadOptions& read);
+  /// Reads `path` with read_input_log() and builds the channel graph of `channels` over it with
+  /// the context's registry. Throws FileError for an unreadable or malformed log, GraphError /
+  /// ExpressionError for the definitions.
+  LogSession(const Context& context, const std::string& path, const ChannelSet& channels);
 
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   /// An input channel or a defined one, evaluated on demand; GraphError with the nearest names.
@@ -44,14 +47,21 @@ class LogSession {
   [[nodiscard]] std::vector<std::string> warnings() const;
   /// The log's and the channel files' SHA-256, for a report's provenance.
   [[nodiscard]] std::vector<ProvenanceEntry> provenance() const;
+  /// With -v, notes how many defined channels (and conditions) were evaluated so far, the graph
+  /// nodes computed and the time it took; nothing when none was.
+  void note_evaluation() const;
 
  private:
+  const Context& context_;
   std::string path_;
   std::vector<std::string> channel_paths_;
   std::vector<std::string> reader_warnings_;
   std::unique_ptr<Graph> graph_;
   std::unique_ptr<Dataset> evaluated_;
   int conditions_ = 0;
+  std::set<std::string> defined_;    ///< the channel files' definitions
+  std::set<std::string> requested_;  ///< definitions and conditions evaluated so far
+  double evaluation_seconds_ = 0.0;
 };
 
 }  // namespace mathchan::cli

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command.hpp"
+#include "diagnostics.hpp"
 #include "mathchan/error.hpp"
 #include "mathchan/plugin.hpp"
 #include "mathchan/version.hpp"
@@ -65,7 +66,8 @@ int run(int argc, char** argv) {
   app.add_option("--plugin-dir", plugin_dirs, "Load operator plugins (*.so) from this folder")
       ->type_name("DIR");
   app.add_flag("-q,--quiet", context.quiet, "Print only results and errors");
-  app.add_flag("-v,--verbose", context.verbose, "Print more diagnostics on stderr");
+  app.add_flag("-v,--verbose", context.verbose,
+               "Say on stderr what was read, computed and written, and how long it took");
   mathchan::cli::ReadSettings read;
   mathchan::cli::add_read_options(app, read);
   app.footer("Run 'mathchan COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
@@ -80,7 +82,7 @@ int run(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "mathchan: error: " << parse_error_message(app, e) << '\n';
+    std::cerr << mathchan::cli::labelled_message("error", parse_error_message(app, e));
     return static_cast<int>(ExitCode::kUsage);
   }
 
@@ -89,13 +91,24 @@ int run(int argc, char** argv) {
   std::vector<std::string> folders = plugin_dirs;
   for (auto& folder : plugin_path_from_environment()) folders.push_back(std::move(folder));
   for (const auto& folder : folders) {
+    const std::size_t before = registry.names().size();
+    const mathchan::cli::Stopwatch watch;
     for (const auto& warning : mathchan::load_plugin_directory(folder, registry)) {
-      std::cerr << "mathchan: warning: " << warning << '\n';
+      std::cerr << mathchan::cli::labelled_message("warning", warning);
     }
+    mathchan::cli::note(context, fmt::format("plugin folder '{}': {} in {:.3f} s", folder,
+                                             mathchan::cli::count_text(
+                                                 registry.names().size() - before, "operator"),
+                                             watch.seconds()));
   }
 
   for (auto& [sub, action] : actions) {
-    if (sub->parsed()) return action();
+    if (!sub->parsed()) continue;
+    const mathchan::cli::Stopwatch watch;
+    const int code = action();
+    mathchan::cli::note(context, fmt::format("{} finished in {:.3f} s with exit code {}",
+                                             sub->get_name(), watch.seconds(), code));
+    return code;
   }
   return static_cast<int>(ExitCode::kUsage);
 }
@@ -106,11 +119,13 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const mathchan::Error& e) {
-    std::cerr << "mathchan: error: " << e.what() << '\n';
+    std::cerr << mathchan::cli::labelled_message("error", e.what());
     return static_cast<int>(e.exit_code());
   } catch (const std::exception& e) {
-    std::cerr << "mathchan: internal error: " << e.what()
-              << "\nplease report this with the command line and input that caused it\n";
+    std::cerr << mathchan::cli::labelled_message(
+        "internal error",
+        fmt::format("{}\nplease report this with the command line and input that caused it",
+                    e.what()));
     return static_cast<int>(ExitCode::kInternal);
   }
 }

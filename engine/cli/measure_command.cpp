@@ -12,6 +12,7 @@
 #include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "input_files.hpp"
 #include "log_session.hpp"
 #include "mathchan/error.hpp"
@@ -42,11 +43,16 @@ struct MeasureResult {
 
 MeasureResult measure_one(const Context& context, const std::string& file,
                           const ChannelSet& channel_set, const MeasureOptions& o) {
-  LogSession session(context.registry, file, channel_set, context.read_options);
+  LogSession session(context, file, channel_set);
   std::vector<ChannelPtr> channels = selected_channels(session, o.channels);
   MeasureResult result{file, select_window(context.registry, session, channels, o.window), {}, {}};
+  session.note_evaluation();
+  const Stopwatch watch;
   result.rows = measure_channels(context.registry, channels, result.window.from, result.window.to,
                                  result.window.mask);
+  note(context, fmt::format("measured {} of '{}' from {:.3f} s to {:.3f} s in {:.3f} s",
+                            count_text(result.rows.size(), "channel"), file, result.window.from,
+                            result.window.to, watch.seconds()));
   result.warnings = session.warnings();
   return result;
 }
@@ -72,7 +78,7 @@ Command measure_command() {
             return [o, &context]() {
               if (o->csv && o->json) throw UsageError("choose one of --csv and --json");
               const auto files = expand_inputs(o->logs);
-              const ChannelSet channel_set = load_channel_set(o->channel_files);
+              const ChannelSet channel_set = load_channel_set(context, o->channel_files);
               std::vector<std::optional<MeasureResult>> results(files.size());
               const BatchErrors errors = run_batch(context, files, o->jobs, [&](std::size_t i) {
                 results[i] = measure_one(context, files[i], channel_set, *o);

@@ -1,10 +1,14 @@
+#include <map>
 #include <memory>
 #include <ostream>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 
 namespace mathchan::cli {
 
@@ -47,6 +51,17 @@ Command operators_command() {
             app.add_flag("--json", *json, "Print the operators as JSON");
             return [markdown, json, &context]() {
               const Registry& registry = context.registry;
+              if (verbose(context)) {
+                std::map<std::string, std::size_t> origins;
+                for (const auto& name : registry.names()) ++origins[registry.find(name)->origin];
+                std::string counts;
+                for (const auto& [origin, count] : origins) {
+                  counts += fmt::format("{}{} {}{}", counts.empty() ? "" : ", ", count,
+                                        origin == "built-in" ? "" : "from ", origin);
+                }
+                note(context, fmt::format("{} registered ({})",
+                                          count_text(registry.names().size(), "operator"), counts));
+              }
               if (*markdown) {
                 context.out << registry.markdown();
                 return 0;

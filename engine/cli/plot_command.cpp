@@ -9,6 +9,7 @@
 #include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "input_files.hpp"
 #include "log_session.hpp"
 #include "mathchan/error.hpp"
@@ -130,11 +131,10 @@ Command plot_command() {
           if (names.empty() && !o->track) {
             throw UsageError("name the channels to plot after the logs, or use --track");
           }
-          const ChannelSet channel_set = load_channel_set(o->channel_files);
+          const ChannelSet channel_set = load_channel_set(context, o->channel_files);
           std::vector<std::unique_ptr<LogSession>> sessions;
           for (const auto& log : logs) {
-            sessions.push_back(std::make_unique<LogSession>(context.registry, log, channel_set,
-                                                            context.read_options));
+            sessions.push_back(std::make_unique<LogSession>(context, log, channel_set));
           }
           const bool several = logs.size() > 1;
           PlotOptions options;
@@ -169,7 +169,9 @@ Command plot_command() {
                   {lat, lon,
                    several ? std::filesystem::path(session->path()).filename().string() : "track"});
             }
-            plot_tracks(tracks, o->output, options);
+            for (const auto& session : sessions) session->note_evaluation();
+            write_output(context, o->output, "track map of " + count_text(tracks.size(), "log"),
+                         [&] { plot_tracks(tracks, o->output, options); });
           } else {
             std::vector<PlotSeries> curves;
             for (const auto& name : names) {
@@ -187,7 +189,11 @@ Command plot_command() {
                                   several ? std::optional<std::size_t>(l) : std::nullopt});
               }
             }
-            plot_series(curves, o->output, options);
+            for (const auto& session : sessions) session->note_evaluation();
+            write_output(context, o->output,
+                         fmt::format("plot of {} in {}", count_text(curves.size(), "curve"),
+                                     count_text(names_of_unit.size(), "panel")),
+                         [&] { plot_series(curves, o->output, options); });
           }
           for (const auto& session : sessions) {
             print_log_warnings(context, session->path(), session->warnings());

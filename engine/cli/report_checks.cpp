@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "batch.hpp"
+#include "diagnostics.hpp"
 #include "mathchan/error.hpp"
 #include "mathchan/log_io.hpp"
 #include "mathchan/script.hpp"
@@ -95,9 +96,24 @@ void check_script_settings(const Registry& registry, const std::string& script,
   }
 }
 
-ScriptOutcome run_checks(const Registry& registry, const std::string& script,
-                         const std::string& log, const std::vector<std::string>& set,
-                         const ReadOptions& read) {
+ScriptReport run_script_noted(const Context& context, const std::string& script,
+                              const ScriptOptions& options) {
+  const Stopwatch watch;
+  ScriptReport report = run_script(script, context.registry, options);
+  if (verbose(context)) {
+    std::size_t failed = 0;
+    for (const auto& check : report.checks) failed += check.pass ? 0 : 1;
+    note(context, fmt::format("ran '{}' on {} in {:.3f} s: {}, {} ({} failed), verdict {}", script,
+                              count_text(options.logs.size(), "log"), watch.seconds(),
+                              count_text(report.values.size(), "value"),
+                              count_text(report.checks.size(), "check"), failed,
+                              report.passed() ? "PASS" : "FAIL"));
+  }
+  return report;
+}
+
+ScriptOutcome run_checks(const Context& context, const std::string& script, const std::string& log,
+                         const std::vector<std::string>& set) {
   ScriptOptions options;
   options.logs = {log};
   for (const auto& item : set) {
@@ -108,11 +124,9 @@ ScriptOutcome run_checks(const Registry& registry, const std::string& script,
     }
     options.set[item.substr(0, eq)] = item.substr(eq + 1);
   }
-  options.open_log = [&read](const std::string& path) {
-    return read_log(path, batch_read_options(read));
-  };
+  options.open_log = [&context](const std::string& path) { return read_input_log(context, path); };
   options.print = [](const std::string&) {};
-  const ScriptReport report = run_script(script, registry, options);
+  const ScriptReport report = run_script_noted(context, script, options);
   ScriptOutcome outcome;
   outcome.passed = report.passed();
   outcome.json = script_report_json(report);

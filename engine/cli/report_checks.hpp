@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command.hpp"
 #include "mathchan/log_io.hpp"
 #include "mathchan/registry.hpp"
 #include "mathchan/report.hpp"
@@ -34,11 +35,16 @@ struct ScriptOutcome {
 void check_script_settings(const Registry& registry, const std::string& script,
                            const std::vector<std::string>& set);
 
-/// Runs `script` on `log` (read with `read`) in the sandbox with `--set` values ("key=value");
+/// run_script() with the context's registry, noting with -v the time it took, the checks and
+/// the verdict.
+[[nodiscard]] ScriptReport run_script_noted(const Context& context, const std::string& script,
+                                            const ScriptOptions& options);
+
+/// Runs `script` on `log` (read with read_input_log()) in the sandbox with `--set` values
+/// ("key=value"); the script cannot write logs.
 /// ScriptError etc. propagate with their exit codes.
-[[nodiscard]] ScriptOutcome run_checks(const Registry& registry, const std::string& script,
-                                       const std::string& log, const std::vector<std::string>& set,
-                                       const ReadOptions& read);
+[[nodiscard]] ScriptOutcome run_checks(const Context& context, const std::string& script,
+                                       const std::string& log, const std::vector<std::string>& set);
 
 /// One line of the summary printed after a batch.
 struct SummaryRow {

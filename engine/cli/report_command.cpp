@@ -7,6 +7,7 @@
 #include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "input_files.hpp"
 #include "log_session.hpp"
 #include "mathchan/error.hpp"
@@ -57,8 +58,7 @@ struct LogResult {
 LogResult process(const Context& context, const std::string& file, const ChannelSet& channel_set,
                   const ReportOptions& o) {
   LogResult r;
-  r.session =
-      std::make_unique<LogSession>(context.registry, file, channel_set, context.read_options);
+  r.session = std::make_unique<LogSession>(context, file, channel_set);
   Dataset& dataset = r.session->dataset();
   r.section.name = file;
   r.section.dataset = &dataset;
@@ -73,9 +73,10 @@ LogResult process(const Context& context, const std::string& file, const Channel
     r.section.measure =
         measure_channels(context.registry, channels, window.from, window.to, window.mask);
   }
+  r.session->note_evaluation();
   r.provenance = r.session->provenance();
   if (!o.script.empty()) {
-    r.outcome = run_checks(context.registry, o.script, file, o.set, context.read_options);
+    r.outcome = run_checks(context, o.script, file, o.set);
     r.section.checks = r.outcome.checks;
     r.section.verdict = r.outcome.passed ? "PASS" : "FAIL";
   }
@@ -112,7 +113,7 @@ Command report_command() {
                 ->type_name("REPORT.html");
             return [o, &context]() {
               const auto files = expand_inputs(o->logs);
-              const ChannelSet channel_set = load_channel_set(o->channel_files);
+              const ChannelSet channel_set = load_channel_set(context, o->channel_files);
               if (!o->script.empty()) check_script_settings(context.registry, o->script, o->set);
               std::vector<std::optional<LogResult>> results(files.size());
               const BatchErrors errors = run_batch(context, files, o->jobs, [&](std::size_t i) {
@@ -136,7 +137,11 @@ Command report_command() {
               if (!o->script.empty()) {
                 content.provenance.push_back({"script", o->script, sha256_of_file(o->script)});
               }
-              if (!content.logs.empty()) write_report(content, o->output);
+              if (!content.logs.empty()) {
+                write_output(context, o->output,
+                             "HTML report of " + count_text(content.logs.size(), "log"),
+                             [&] { write_report(content, o->output); });
+              }
 
               std::vector<SummaryRow> summary;
               nlohmann::json runs = nlohmann::json::array();

@@ -16,6 +16,7 @@
 #include "batch.hpp"
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "input_files.hpp"
 #include "mathchan/atomic_file.hpp"
 #include "mathchan/error.hpp"
@@ -226,26 +227,26 @@ void add_to_report(ReportContent& content, const ScriptReport& report) {
   }
 }
 
-ScriptOptions script_options(const RunOptions& o, const std::vector<std::string>& logs,
-                             const ReadOptions& read) {
+ScriptOptions script_options(const Context& context, const RunOptions& o,
+                             const std::vector<std::string>& logs) {
   ScriptOptions options;
   options.logs = logs;
   options.set = parse_set(o.set);
   options.limits.max_instructions = o.max_instructions;
   options.limits.max_memory_bytes = o.max_memory_mib << 20;
-  options.open_log = [&read](const std::string& path) {
-    return read_log(path, batch_read_options(read));
-  };
-  options.write_log = [](const Dataset& dataset, const std::string& path) {
-    write_log(dataset, path);
+  options.open_log = [&context](const std::string& path) { return read_input_log(context, path); };
+  options.write_log = [&context](const Dataset& dataset, const std::string& path) {
+    write_output(context, path, "log written by the script", [&] { write_log(dataset, path); });
   };
   return options;
 }
 
-void write_json(const std::string& path, const nlohmann::json& json,
-                std::vector<std::string> inputs) {
-  write_file_atomically(
-      path, [&](std::ostream& out) { out << json.dump(2) << '\n'; }, inputs);
+void write_json(const Context& context, const std::string& path, const nlohmann::json& json,
+                const std::vector<std::string>& inputs) {
+  write_output(context, path, "JSON results", [&] {
+    write_file_atomically(
+        path, [&](std::ostream& out) { out << json.dump(2) << '\n'; }, inputs);
+  });
 }
 
 // One run of a batch: what it printed and reported, kept by index until every run is done.
@@ -265,10 +266,10 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
   const bool json_to_stdout = o.json == "-";
   const bool colour = !json_to_stdout && colour_on_stdout();
   const BatchErrors errors = run_batch(context, files, o.jobs, [&](std::size_t i) {
-    ScriptOptions options = script_options(o, {files[i]}, context.read_options);
+    ScriptOptions options = script_options(context, o, {files[i]});
     std::ostringstream printed;
     options.print = [&printed](const std::string& line) { printed << line << '\n'; };
-    ScriptReport report = run_script(script, context.registry, options);
+    ScriptReport report = run_script_noted(context, script, options);
     if (!json_to_stdout) print_human(printed, report, colour);
     BatchRun& run = runs[i];
     run.printed = printed.str();
@@ -319,7 +320,7 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
     if (!o.json.empty()) {
       std::vector<std::string> inputs = files;
       inputs.push_back(script);
-      write_json(o.json, json, inputs);
+      write_json(context, o.json, json, inputs);
     }
   }
   if (!o.report.empty()) {
@@ -332,7 +333,8 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
     if (content.logs.empty()) {
       context.err << fmt::format("mathchan: no run succeeded; {} was not written\n", o.report);
     } else {
-      write_report(content, o.report);
+      write_output(context, o.report, "HTML report of " + count_text(content.logs.size(), "log"),
+                   [&] { write_report(content, o.report); });
       if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o.report);
     }
   }
@@ -410,11 +412,11 @@ Command run_command() {
                 "script once per log\n",
                 logs.size());
           }
-          ScriptOptions options = script_options(*o, logs, context.read_options);
+          ScriptOptions options = script_options(context, *o, logs);
           const bool json_to_stdout = o->json == "-";
           std::ostream& printed = json_to_stdout ? context.err : context.out;
           options.print = [&printed](const std::string& line) { printed << line << '\n'; };
-          const ScriptReport report = run_script(script, context.registry, options);
+          const ScriptReport report = run_script_noted(context, script, options);
           if (json_to_stdout) {
             context.out << script_report_json(report).dump(2) << '\n';
           } else {
@@ -424,7 +426,7 @@ Command run_command() {
             if (!o->json.empty()) {
               std::vector<std::string> inputs = logs;
               inputs.push_back(script);
-              write_json(o->json, script_report_json(report), inputs);
+              write_json(context, o->json, script_report_json(report), inputs);
             }
           }
           if (!o->report.empty()) {
@@ -432,7 +434,9 @@ Command run_command() {
             content.title = "mathchan run " + file_name(script);
             add_to_report(content, report);
             content.provenance.push_back({"script", script, sha256_of_file(script)});
-            write_report(content, o->report);
+            write_output(context, o->report,
+                         "HTML report of " + count_text(content.logs.size(), "log"),
+                         [&] { write_report(content, o->report); });
           }
           return static_cast<int>(report.passed() ? ExitCode::kOk : ExitCode::kCheckFailed);
         };

@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "commands.hpp"
+#include "diagnostics.hpp"
 #include "mathchan/error.hpp"
 #include "mathchan/log_io.hpp"
 #include "mathchan/simulator.hpp"
@@ -130,9 +131,15 @@ int run_simulate(const SimulateOptions& o, Context& context) {
         "the log and the truth would both be written to '{}'; give --truth another file",
         o.output));
   }
+  const Stopwatch watch;
   const SimulationResult result = simulate(o.scenario, parse_sets(o.sets));
-  if (!o.truth.empty()) write_log(result.truth, o.truth);
-  write_log(result.log, o.output);
+  note(context, fmt::format("simulated '{}' in {:.3f} s: {}", o.scenario, watch.seconds(),
+                            describe_log(result.log)));
+  if (!o.truth.empty()) {
+    write_output(context, o.truth, "truth, " + count_text(result.truth.size(), "channel"),
+                 [&] { write_log(result.truth, o.truth); });
+  }
+  write_output(context, o.output, "log", [&] { write_log(result.log, o.output); });
 
   const auto& first = result.log.channels().front();
   const std::size_t samples = first->size();

@@ -187,7 +187,7 @@ TEST_F(RunCommand, ScriptErrorIsReportedWithLineAndTraceback) {
   const auto r = run_cli({"run", bad});
   EXPECT_EQ(r.exit_code, 8);
   EXPECT_THAT(r.err, HasSubstr("mathchan: error: scripts/bad.lua:2: attempt to index a nil value "
-                               "(local 'x')\nstack traceback:"));
+                               "(local 'x')\n  stack traceback:"));
 }
 
 }  // namespace
