@@ -101,10 +101,9 @@ std::vector<ChannelFile> read_channel_files(const Context& context,
   return files;
 }
 
-void note_evaluation(const Context& context, std::string_view log, std::size_t channels,
+void note_evaluation(const Context& context, std::string_view log, std::string_view what,
                      std::size_t computations, double seconds) {
-  note(context, fmt::format("evaluated {} on '{}' ({} computed) in {:.3f} s",
-                            count_text(channels, "defined channel"), log,
+  note(context, fmt::format("evaluated {} on '{}' ({} computed) in {:.3f} s", what, log,
                             count_text(computations, "graph node"), seconds));
 }
 

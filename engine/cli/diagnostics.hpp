@@ -67,8 +67,9 @@ class Stopwatch {
 [[nodiscard]] std::vector<ChannelFile> read_channel_files(const Context& context,
                                                           const std::vector<std::string>& paths);
 
-/// Notes "evaluated N defined channels on 'LOG' (K graph nodes computed) in T s".
-void note_evaluation(const Context& context, std::string_view log, std::size_t channels,
+/// Notes "evaluated WHAT on 'LOG' (K graph nodes computed) in T s", WHAT being e.g.
+/// "2 defined channels".
+void note_evaluation(const Context& context, std::string_view log, std::string_view what,
                      std::size_t computations, double seconds);
 
 /// Runs `write`, which writes `path`, then notes "wrote 'PATH' (WHAT, SIZE) in T s".

@@ -47,7 +47,6 @@ ChannelPtr LogSession::condition(const std::string& expression) {
   const Stopwatch watch;
   ChannelPtr channel = graph_->channel(name);
   evaluation_seconds_ += watch.seconds();
-  requested_.insert(name);
   return channel;
 }
 
@@ -66,9 +65,12 @@ std::vector<ProvenanceEntry> LogSession::provenance() const {
 }
 
 void LogSession::note_evaluation() const {
-  if (requested_.empty() && graph_->evaluations() == 0) return;
-  cli::note_evaluation(context_, path_, requested_.size(), graph_->evaluations(),
-                       evaluation_seconds_);
+  if (requested_.empty() && conditions_ == 0 && graph_->evaluations() == 0) return;
+  std::string what = count_text(requested_.size(), "defined channel");
+  if (conditions_ > 0) {
+    what += " and " + count_text(static_cast<std::size_t>(conditions_), "condition");
+  }
+  cli::note_evaluation(context_, path_, what, graph_->evaluations(), evaluation_seconds_);
 }
 
 }  // namespace mathchan::cli

@@ -47,7 +47,7 @@ class LogSession {
   [[nodiscard]] std::vector<std::string> warnings() const;
   /// The log's and the channel files' SHA-256, for a report's provenance.
   [[nodiscard]] std::vector<ProvenanceEntry> provenance() const;
-  /// With -v, notes how many defined channels (and conditions) were evaluated so far, the graph
+  /// With -v, notes how many defined channels and conditions were evaluated so far, the graph
   /// nodes computed and the time it took; nothing when none was.
   void note_evaluation() const;
 
@@ -60,7 +60,7 @@ class LogSession {
   std::unique_ptr<Dataset> evaluated_;
   int conditions_ = 0;
   std::set<std::string> defined_;    ///< the channel files' definitions
-  std::set<std::string> requested_;  ///< definitions and conditions evaluated so far
+  std::set<std::string> requested_;  ///< definitions evaluated so far
   double evaluation_seconds_ = 0.0;
 };
 

@@ -50,9 +50,9 @@ MeasureResult measure_one(const Context& context, const std::string& file,
   const Stopwatch watch;
   result.rows = measure_channels(context.registry, channels, result.window.from, result.window.to,
                                  result.window.mask);
-  note(context, fmt::format("measured {} of '{}' from {:.3f} s to {:.3f} s in {:.3f} s",
-                            count_text(result.rows.size(), "channel"), file, result.window.from,
-                            result.window.to, watch.seconds()));
+  note(context,
+       fmt::format("measured {} of '{}' in {:.3f} s: {}", count_text(result.rows.size(), "channel"),
+                   file, watch.seconds(), describe_window(result.window)));
   result.warnings = session.warnings();
   return result;
 }

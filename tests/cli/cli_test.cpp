@@ -371,11 +371,19 @@ TEST_F(CliVerbose, MeasurePlotAndReportSayWhatTheyReadEvaluatedAndWrote) {
     const auto notes = verbose_notes(args, json);
     EXPECT_THAT(notes, Contains(HasSubstr(read_note())));
     EXPECT_THAT(notes, Contains(HasSubstr("mathchan: evaluated 1 defined channel on '" + log_)));
-    EXPECT_THAT(notes,
-                Contains(HasSubstr(fmt::format("mathchan: measured 1 channel of '{}' from 0.000 s "
-                                               "to {}.000 s in ",
-                                               log_, kSimulatedSeconds))));
+    EXPECT_THAT(notes, Contains(AllOf(
+                           HasSubstr("mathchan: measured 1 channel of '" + log_ + "' in "),
+                           HasSubstr(fmt::format(" s: window 0 s to {0} s ({0} s), the whole log",
+                                                 kSimulatedSeconds)))));
   }
+  const auto where = verbose_notes(
+      {"measure", log_, "--where", "velocity > 1", "--from", "2", "--channels", "velocity"});
+  EXPECT_THAT(where,
+              Contains(HasSubstr("mathchan: evaluated 0 defined channels and 1 condition on '" +
+                                 log_ + "' (")));
+  EXPECT_THAT(where,
+              Contains(HasSubstr(fmt::format(" s: window 2 s to {} s ({} s) where velocity > 1",
+                                             kSimulatedSeconds, kSimulatedSeconds - 2))));
   const std::string png = dir_ + "/speed.png";
   const auto plotted =
       verbose_notes({"plot", log_, "velocity", "double_speed", "-c", channels_, "-o", png});
