@@ -14,6 +14,7 @@ namespace mathchan::detail {
 namespace {
 
 constexpr std::size_t kBlock = 512;
+constexpr std::size_t kDoublesPerLine = 64 / sizeof(double);
 
 const FunctionDef* find_function(mu::generic_callable_type cb, Dialect dialect) {
   const auto raw = reinterpret_cast<void (*)()>(cb._pRawFun);
@@ -154,25 +155,63 @@ BlockProgram BlockProgram::translate(const mu::ParserByteCode& bytecode, const d
   return program;
 }
 
-void BlockProgram::run(const std::vector<const double*>& inputs, std::vector<double>& out,
-                       std::size_t n) const {
+void BlockProgram::run_together(const std::vector<Job>& jobs, std::size_t n) {
   static const auto run_block = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
                                     ? &avx2::run_block
                                     : &baseline::run_block;
-  out.reserve(out.size() + n);
-  advise_huge_pages(out);
-  const std::size_t depth = std::max<std::size_t>(depth_, 1);
-  std::unique_ptr<double[]> storage(new double[depth * kBlock]);
-  std::vector<BlockSlot> stack(depth);
-  for (std::size_t s = 0; s < depth; ++s) stack[s].buf = storage.get() + s * kBlock;
+  for (const Job& job : jobs) {
+    job.out->reserve(n);
+    advise_huge_pages(*job.out);
+  }
+  std::vector<std::vector<const double*>> inputs;
+  for (const Job& job : jobs) {
+    auto& pointers = inputs.emplace_back();
+    for (const Job::Input& input : job.inputs) {
+      pointers.push_back(input.data != nullptr ? input.data : jobs.at(input.job).out->data());
+    }
+  }
+  std::size_t slots = 0;
+  for (const Job& job : jobs) slots += std::max<std::size_t>(job.program->depth_, 1);
+  std::unique_ptr<double[]> storage(new double[slots * kBlock]);
+  std::vector<std::vector<BlockSlot>> stacks;
+  double* unused = storage.get();
+  for (const Job& job : jobs) {
+    auto& stack = stacks.emplace_back(std::max<std::size_t>(job.program->depth_, 1));
+    for (BlockSlot& slot : stack) {
+      slot.buf = unused;
+      unused += kBlock;
+    }
+  }
+  std::vector<const double*> streamed;  // the inputs read from memory
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    for (std::size_t k = 0; k < jobs[j].inputs.size(); ++k) {
+      const double* input = inputs[j][k];
+      if (jobs[j].inputs[k].data != nullptr &&
+          std::find(streamed.begin(), streamed.end(), input) == streamed.end()) {
+        streamed.push_back(input);
+      }
+    }
+  }
   for (std::size_t start = 0; start < n; start += kBlock) {
     const std::size_t len = std::min(kBlock, n - start);
-    run_block(code_.data(), code_.size(), stack.data(), inputs.data(), start, len);
-    const BlockSlot& result = stack[0];
-    if (result.scalar) {
-      out.insert(out.end(), len, result.value);
-    } else {
-      out.insert(out.end(), result.data, result.data + len);
+    // The next block of every input read from memory is fetched while this one is computed.
+    const std::size_t ahead = std::min(n, start + kBlock);
+    const std::size_t ahead_end = std::min(n, ahead + kBlock);
+    for (const double* input : streamed) {
+      for (std::size_t i = ahead; i < ahead_end; i += kDoublesPerLine) {
+        __builtin_prefetch(input + i);
+      }
+    }
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      const Job& job = jobs[j];
+      const std::vector<Instr>& code = job.program->code_;
+      run_block(code.data(), code.size(), stacks[j].data(), inputs[j].data(), start, len);
+      const BlockSlot& result = stacks[j][0];
+      if (result.scalar) {
+        job.out->insert(job.out->end(), len, result.value);
+      } else {
+        job.out->insert(job.out->end(), result.data, result.data + len);
+      }
     }
   }
 }

@@ -55,8 +55,22 @@ class BlockProgram {
   [[nodiscard]] bool runnable() const noexcept { return unsupported_.empty(); }
   [[nodiscard]] const std::string& unsupported() const noexcept { return unsupported_; }
 
-  // Appends f(inputs[0][i], inputs[1][i], ...), i < n, to `out` (no zero-filled buffer first).
-  void run(const std::vector<const double*>& inputs, std::vector<double>& out, std::size_t n) const;
+  // One program of run_together(): its inputs (one per variable) and the array it fills.
+  struct Job {
+    // The samples of an input, or (data null) the result of the earlier job jobs[job].
+    struct Input {
+      const double* data = nullptr;
+      std::size_t job = 0;
+    };
+    const BlockProgram* program = nullptr;
+    std::vector<Input> inputs;
+    std::vector<double>* out = nullptr;
+  };
+
+  // Appends f(inputs[0][i], inputs[1][i], ...), i < n, to each job's empty `out` (no
+  // zero-filled buffer first), block by block and job by job within a block: a job reading an
+  // earlier job's result reads the block just computed, from cache instead of memory.
+  static void run_together(const std::vector<Job>& jobs, std::size_t n);
 
   // Dimension propagation (see Expression::check_units); `labels` name the variables.
   [[nodiscard]] UnitCheck check_units(const std::vector<std::string>& units,

@@ -12,15 +12,15 @@ using Batch = xsimd::batch<double>;
 constexpr std::size_t kLanes = Batch::size;
 
 template <typename Op>
-void vec1(double* a, std::size_t n, Op op) {
+void vec1(const double* src, double* dst, std::size_t n, Op op) {
   std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) op(Batch::load_unaligned(a + i)).store_unaligned(a + i);
+  for (; i + kLanes <= n; i += kLanes) op(Batch::load_unaligned(src + i)).store_unaligned(dst + i);
   if (i < n) {
     alignas(64) double tail[kLanes] = {};
-    for (std::size_t k = 0; i + k < n; ++k) tail[k] = a[i + k];
+    for (std::size_t k = 0; i + k < n; ++k) tail[k] = src[i + k];
     const Batch r = op(Batch::load_aligned(tail));
     r.store_aligned(tail);
-    for (std::size_t k = 0; i + k < n; ++k) a[i + k] = tail[k];
+    for (std::size_t k = 0; i + k < n; ++k) dst[i + k] = tail[k];
   }
 }
 
@@ -35,30 +35,10 @@ constexpr double kPio2_2t = 2.02226624879595063154e-21;
 constexpr double kPio2_3 = 2.02226624871116645580e-21;
 constexpr double kPio2_3t = 8.47842766036889956997e-32;
 constexpr double kReductionLimit = 1.6e6;
+// 1.5 * 2^52: adding it rounds to an integer k, which then sits in the low mantissa bits.
+constexpr double kRoundingShift = 6755399441055744.0;
 
-struct Reduced {
-  Batch y0, y1, quadrant;
-};
-
-Reduced reduce(Batch x) {
-  const Batch magic(6755399441055744.0);  // 1.5 * 2^52: adding it rounds to an integer
-  const Batch k = (x * Batch(kTwoOverPi) + magic) - magic;
-  Batch r = x - k * Batch(kPio2_1);
-  Batch t = r;
-  Batch w = k * Batch(kPio2_2);
-  r = t - w;
-  w = k * Batch(kPio2_2t) - ((t - r) - w);
-  t = r;
-  w = k * Batch(kPio2_3);
-  r = t - w;
-  w = k * Batch(kPio2_3t) - ((t - r) - w);
-  const Batch y0 = r - w;
-  const Batch y1 = (r - y0) - w;
-  const Batch q = k - Batch(4.0) * xsimd::floor(k * Batch(0.25));
-  return {y0, y1, q};
-}
-
-Batch kernel_sin(Batch x, Batch y) {
+[[gnu::always_inline]] inline Batch kernel_sin(Batch x, Batch y) {
   const Batch z = x * x;
   const Batch v = z * x;
   const Batch r =
@@ -69,7 +49,7 @@ Batch kernel_sin(Batch x, Batch y) {
   return x - ((z * (Batch(0.5) * y - v * r) - y) - v * Batch(-1.66666666666666324348e-01));
 }
 
-Batch kernel_cos(Batch x, Batch y) {
+[[gnu::always_inline]] inline Batch kernel_cos(Batch x, Batch y) {
   const Batch z = x * x;
   const Batch r = z * (Batch(4.16666666666666019037e-02) +
                        z * (Batch(-1.38888888888741095749e-03) +
@@ -82,50 +62,81 @@ Batch kernel_cos(Batch x, Batch y) {
   return w + (((Batch(1.0) - w) - hz) + (z * r - x * y));
 }
 
-// phase 0 gives sin, phase 1 gives cos (cos x = sin(x + pi/2): one quadrant further).
+// phase 0 gives sin, phase 1 gives cos (cos x = sin(x + pi/2): one quadrant further). A batch
+// whose lanes share the parity of their quadrant, as the samples of a slowly changing angle do,
+// evaluates one kernel polynomial instead of both.
 template <int kPhase>
-Batch sin_cos(Batch x) {
-  const Reduced red = reduce(x);
-  const Batch q = red.quadrant + Batch(static_cast<double>(kPhase));
-  const Batch q4 = q - Batch(4.0) * xsimd::floor(q * Batch(0.25));
-  const Batch s = kernel_sin(red.y0, red.y1);
-  const Batch c = kernel_cos(red.y0, red.y1);
-  const auto odd = (q4 == Batch(1.0)) || (q4 == Batch(3.0));
-  const auto negative = q4 >= Batch(2.0);
-  const Batch v = xsimd::select(odd, c, s);
+[[gnu::always_inline]] inline Batch sin_cos(Batch x) {
+  const Batch shifted = x * Batch(kTwoOverPi) + Batch(kRoundingShift);
+  const Batch k = shifted - Batch(kRoundingShift);
+  Batch r = x - k * Batch(kPio2_1);
+  Batch t = r;
+  Batch w = k * Batch(kPio2_2);
+  r = t - w;
+  w = k * Batch(kPio2_2t) - ((t - r) - w);
+  t = r;
+  w = k * Batch(kPio2_3);
+  r = t - w;
+  w = k * Batch(kPio2_3t) - ((t - r) - w);
+  const Batch y0 = r - w;
+  const Batch y1 = (r - y0) - w;
+  // The two low bits of the shifted value are (k + phase) mod 4, also for negative k.
+  const Batch quadrant = shifted + Batch(static_cast<double>(kPhase));
+  const Batch bit0 = xsimd::bitwise_cast<Batch>(xsimd::batch<std::int64_t>(1));
+  const Batch bit1 = xsimd::bitwise_cast<Batch>(xsimd::batch<std::int64_t>(2));
+  const auto odd = (quadrant & bit0) != Batch(0.0);
+  const auto negative = (quadrant & bit1) != Batch(0.0);
+  Batch v;
+  if (xsimd::all(odd)) {
+    v = kernel_cos(y0, y1);
+  } else if (xsimd::none(odd)) {
+    v = kernel_sin(y0, y1);
+  } else {
+    v = xsimd::select(odd, kernel_cos(y0, y1), kernel_sin(y0, y1));
+  }
   return xsimd::select(negative, -v, v);
 }
 
-
-// sin (phase 0) or cos (phase 1) of a block; arguments beyond the reduction's range through libm.
+// sin (phase 0) or cos (phase 1) of src[0..n) into dst; a batch with an argument beyond the
+// reduction's range goes through libm.
 template <int kPhase, bool kDegrees>
-void trig_block(double* a, std::size_t n) {
-  bool large = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = kDegrees ? a[i] * kDeg : a[i];
-    large |= std::fabs(x) > kReductionLimit;
-  }
-  if (large) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x = kDegrees ? a[i] * kDeg : a[i];
-      a[i] = kPhase == 0 ? std::sin(x) : std::cos(x);
+void trig_block(const double* src, double* dst, std::size_t n) {
+  alignas(64) double lanes[kLanes];
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    const std::size_t m = std::min(kLanes, n - i);
+    Batch x;
+    if (m == kLanes) {
+      x = Batch::load_unaligned(src + i);
+    } else {
+      for (std::size_t k = 0; k < kLanes; ++k) lanes[k] = k < m ? src[i + k] : 0.0;
+      x = Batch::load_aligned(lanes);
     }
-    return;
-  }
-  vec1(a, n, [](Batch x) {
     if constexpr (kDegrees) x = x * Batch(kDeg);
-    return sin_cos<kPhase>(x);
-  });
+    if (xsimd::any(xsimd::abs(x) > Batch(kReductionLimit))) {
+      x.store_aligned(lanes);
+      for (std::size_t k = 0; k < m; ++k) {
+        dst[i + k] = kPhase == 0 ? std::sin(lanes[k]) : std::cos(lanes[k]);
+      }
+      continue;
+    }
+    const Batch v = sin_cos<kPhase>(x);
+    if (m == kLanes) {
+      v.store_unaligned(dst + i);
+    } else {
+      v.store_aligned(lanes);
+      for (std::size_t k = 0; k < m; ++k) dst[i + k] = lanes[k];
+    }
+  }
 }
 
-void vector_kernel(VectorKernel kernel, double* a, std::size_t n) {
+void vector_kernel(VectorKernel kernel, const double* src, double* dst, std::size_t n) {
   switch (kernel) {
-    case VectorKernel::kSin: trig_block<0, false>(a, n); break;
-    case VectorKernel::kCos: trig_block<1, false>(a, n); break;
-    case VectorKernel::kSinDeg: trig_block<0, true>(a, n); break;
-    case VectorKernel::kCosDeg: trig_block<1, true>(a, n); break;
-    case VectorKernel::kSqrt: vec1(a, n, [](Batch x) { return xsimd::sqrt(x); }); break;
-    case VectorKernel::kAbs: vec1(a, n, [](Batch x) { return xsimd::abs(x); }); break;
+    case VectorKernel::kSin: trig_block<0, false>(src, dst, n); break;
+    case VectorKernel::kCos: trig_block<1, false>(src, dst, n); break;
+    case VectorKernel::kSinDeg: trig_block<0, true>(src, dst, n); break;
+    case VectorKernel::kCosDeg: trig_block<1, true>(src, dst, n); break;
+    case VectorKernel::kSqrt: vec1(src, dst, n, [](Batch x) { return xsimd::sqrt(x); }); break;
+    case VectorKernel::kAbs: vec1(src, dst, n, [](Batch x) { return xsimd::abs(x); }); break;
     case VectorKernel::kNone: break;
   }
 }
@@ -212,16 +223,21 @@ void run_block(const BlockProgram::Instr* code, std::size_t count, BlockSlot* st
       case Code::kFunc: {
         const std::size_t argc = static_cast<std::size_t>(in.argc);
         const std::size_t first = top - argc;
+        if (in.fn->vector != VectorKernel::kNone) {
+          // One argument, read where it is (an input's view or a buffer), result in the buffer.
+          BlockSlot& s = stack[first];
+          if (s.scalar) materialise(s, len);
+          vector_kernel(in.fn->vector, s.data, s.buf, len);
+          s.data = s.buf;
+          top = first + 1;
+          break;
+        }
         for (std::size_t j = 0; j < argc; ++j) {
           BlockSlot& s = stack[first + j];
           if (j == 0 || s.scalar) materialise(s, len);
           args[j] = const_cast<double*>(s.data);
         }
-        if (in.fn->vector != VectorKernel::kNone) {
-          vector_kernel(in.fn->vector, args[0], len);
-        } else {
-          in.fn->kernel(args, in.argc, len);
-        }
+        in.fn->kernel(args, in.argc, len);
         top = first + 1;
         break;
       }

@@ -1,6 +1,8 @@
 // The block interpreter for AVX2 + FMA (chosen at run time when the CPU has them).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include <xsimd/xsimd.hpp>
 

@@ -1,6 +1,8 @@
 // The block interpreter for the baseline instruction set.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include <xsimd/xsimd.hpp>
 

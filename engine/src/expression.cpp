@@ -483,15 +483,9 @@ std::vector<double> Expression::evaluate(std::span<const std::span<const double>
     path = m.program.runnable() ? EvaluationPath::kBlockKernels : EvaluationPath::kMuparser;
   }
   if (path == EvaluationPath::kBlockKernels) {
-    if (!m.program.runnable()) {
-      throw ExpressionError(fmt::format(
-          "'{}' uses a construct the block kernels do not run ({}); use the muparser path", m.text,
-          m.program.unsupported()));
-    }
-    std::vector<const double*> inputs;
-    for (const auto& v : variables) inputs.push_back(v.data());
-    m.program.run(inputs, out, size);
-    return out;
+    ExpressionTask task{this, {}};
+    for (const auto& v : variables) task.inputs.push_back({v, std::nullopt});
+    return std::move(evaluate_together({&task, 1}, size).front());
   }
   if (size > static_cast<std::size_t>(INT_MAX)) {
     throw ExpressionError(
@@ -513,6 +507,46 @@ std::vector<double> Expression::evaluate(std::span<const std::span<const double>
     throw m.wrap(e);
   }
   return out;
+}
+
+std::vector<std::vector<double>> evaluate_together(std::span<const ExpressionTask> tasks,
+                                                   std::size_t size) {
+  std::vector<std::vector<double>> results(tasks.size());
+  std::vector<detail::BlockProgram::Job> jobs;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    const Expression& expression = *tasks[t].expression;
+    const Expression::Impl& m = *expression.impl_;
+    if (!m.program.runnable()) {
+      throw ExpressionError(fmt::format(
+          "'{}' uses a construct the block kernels do not run ({}); use the muparser path", m.text,
+          m.program.unsupported()));
+    }
+    const auto& inputs = tasks[t].inputs;
+    if (inputs.size() != m.variables.size()) {
+      throw ExpressionError(fmt::format("'{}' needs {} input arrays, got {}", m.text,
+                                        m.variables.size(), inputs.size()));
+    }
+    detail::BlockProgram::Job job{&m.program, {}, &results[t]};
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      if (inputs[k].task) {
+        if (*inputs[k].task >= t) {
+          throw ExpressionError(
+              fmt::format("'{}': input '{}' is the result of task {}, which is not an earlier task",
+                          m.text, m.variables[k], *inputs[k].task));
+        }
+        job.inputs.push_back({nullptr, *inputs[k].task});
+        continue;
+      }
+      if (inputs[k].samples.size() != size) {
+        throw ExpressionError(fmt::format("'{}': input '{}' has {} samples, expected {}", m.text,
+                                          m.variables[k], inputs[k].samples.size(), size));
+      }
+      job.inputs.push_back({inputs[k].samples.data(), 0});
+    }
+    jobs.push_back(std::move(job));
+  }
+  if (size > 0) detail::BlockProgram::run_together(jobs, size);
+  return results;
 }
 
 }  // namespace mathchan

@@ -45,8 +45,7 @@ std::string lower(std::string_view text) {
   return out;
 }
 
-std::string describe_time_base(const ChannelPtr& channel) {
-  const auto& time = channel->time_base();
+std::string describe_time_base(const TimeBasePtr& time) {
   return fmt::format("{} samples at {:.4g} Hz", time->size(), time->median_rate_hz());
 }
 
@@ -388,9 +387,26 @@ struct Graph::Impl {
     check_cycles();
   }
 
-  // The value of a node with the serial of that value, computing what changed.
-  std::pair<ChannelPtr, std::uint64_t> value(
-      const std::string& id, std::map<std::string, std::pair<ChannelPtr, std::uint64_t>>& memo) {
+  // A node's value with its serial; the value is null while the node is planned (see plan).
+  using Memo = std::map<std::string, std::pair<ChannelPtr, std::uint64_t>>;
+
+  // A block-kernel expression node whose value is planned but not computed yet: the planned
+  // nodes of one evaluation are computed together, block by block (flush), so a chain of
+  // channels reads its intermediate values from cache instead of memory.
+  struct Planned {
+    std::string id;
+    std::string key;
+    std::uint64_t serial = 0;
+    TimeBasePtr time;
+    ChannelInfo info;
+    std::vector<std::string> twins;  // nodes sharing the value (see shared_value)
+  };
+  std::vector<Planned> planned;
+  std::map<std::string, std::size_t, std::less<>> planned_as;  // node id (or twin) -> planned
+
+  // The value of a node with the serial of that value, computing what changed; a block-kernel
+  // expression is only planned (null value) until flush() computes it.
+  std::pair<ChannelPtr, std::uint64_t> value(const std::string& id, Memo& memo) {
     if (const auto it = memo.find(id); it != memo.end()) return it->second;
     const Node& node = nodes.at(id);
     if (node.kind == Kind::kInput) {
@@ -404,16 +420,15 @@ struct Graph::Impl {
       memo[id] = result;
       return result;
     }
-    std::vector<ChannelPtr> children;
     std::string key = node.signature;
+    bool waits_for_plan = false;
     for (const auto& child : node.children) {
       if (child.empty()) {
-        children.push_back(nullptr);
         key += "|-";
         continue;
       }
-      auto [channel, serial] = value(child, memo);
-      children.push_back(channel);
+      const auto [channel, serial] = value(child, memo);
+      waits_for_plan |= channel == nullptr;
       key += fmt::format("|{}", serial);
     }
     Cached& cached = cache[id];
@@ -426,12 +441,115 @@ struct Graph::Impl {
       memo[id] = {cached.value, cached.serial};
       return memo[id];
     }
+    if (const auto twin = planned_twin(id, node, key)) {
+      planned[*twin].twins.push_back(id);
+      planned_as[id] = *twin;
+      memo[id] = {nullptr, planned[*twin].serial};
+      return memo[id];
+    }
+    if (runs_block_wise(node)) return plan(id, node, std::move(key), memo);
+    if (waits_for_plan) flush(memo);
+    std::vector<ChannelPtr> children;
+    for (const auto& child : node.children) {
+      children.push_back(child.empty() ? nullptr : memo.at(child).first);
+    }
     ChannelPtr result = compute(node, children);
     ++evaluations;
-    cached = Cached{key, result, next_serial++};
+    cache[id] = Cached{key, result, next_serial++};
     computed_under[key] = id;
-    memo[id] = {cached.value, cached.serial};
+    memo[id] = {result, cache[id].serial};
     return memo[id];
+  }
+
+  bool runs_block_wise(const Node& node) const {
+    return (node.kind == Kind::kChannel || node.kind == Kind::kExpression) &&
+           options.path != EvaluationPath::kMuparser && node.expression->has_block_kernels();
+  }
+
+  // A planned node of the same kind of value under the same key (see shared_value).
+  std::optional<std::size_t> planned_twin(const std::string& id, const Node& node,
+                                          const std::string& key) const {
+    if (node.kind == Kind::kChannel) return std::nullopt;
+    const auto it = computed_under.find(key);
+    if (it == computed_under.end() || it->second == id) return std::nullopt;
+    const auto at = planned_as.find(it->second);
+    if (at == planned_as.end() || planned[at->second].key != key) return std::nullopt;
+    return at->second;
+  }
+
+  // Name, unit and time base of a child's value, computed or planned.
+  struct ValueInfo {
+    std::string name;
+    std::string unit;
+    TimeBasePtr time;
+  };
+  ValueInfo value_info(const std::string& child, const Memo& memo) const {
+    if (const ChannelPtr& channel = memo.at(child).first) {
+      return {channel->name(), channel->unit(), channel->time_base()};
+    }
+    const Planned& p = planned[planned_as.at(child)];
+    return {p.info.name, p.info.unit, p.time};
+  }
+
+  std::pair<ChannelPtr, std::uint64_t> plan(const std::string& id, const Node& node,
+                                            std::string key, Memo& memo) {
+    std::vector<ValueInfo> children;
+    for (const auto& child : node.children) children.push_back(value_info(child, memo));
+    Planned p;
+    p.id = id;
+    p.time = expression_time_base(node, children);
+    p.info = expression_info(node, children);
+    p.key = std::move(key);
+    p.serial = next_serial++;
+    computed_under[p.key] = id;
+    planned_as[id] = planned.size();
+    memo[id] = {nullptr, p.serial};
+    planned.push_back(std::move(p));
+    return memo[id];
+  }
+
+  // Computes the planned nodes: one pass over the samples per time base.
+  void flush(Memo& memo) {
+    std::vector<Planned> group = std::move(planned);
+    const std::map<std::string, std::size_t, std::less<>> index = std::move(planned_as);
+    planned.clear();
+    planned_as.clear();
+    std::vector<bool> done(group.size(), false);
+    for (std::size_t first = 0; first < group.size(); ++first) {
+      if (done[first]) continue;
+      const TimeBasePtr time = group[first].time;
+      std::vector<std::size_t> members;  // in plan order, so a node follows what it reads
+      std::map<std::size_t, std::size_t> task_of;
+      std::vector<ExpressionTask> tasks;
+      for (std::size_t k = first; k < group.size(); ++k) {
+        if (done[k] || group[k].time != time) continue;
+        const Node& node = nodes.at(group[k].id);
+        ExpressionTask task{node.expression.get(), {}};
+        for (const auto& child : node.children) {
+          if (const ChannelPtr& channel = memo.at(child).first) {
+            task.inputs.push_back({channel->values(), std::nullopt});
+          } else {
+            task.inputs.push_back({{}, task_of.at(index.at(child))});
+          }
+        }
+        task_of[k] = tasks.size();
+        tasks.push_back(std::move(task));
+        members.push_back(k);
+        done[k] = true;
+      }
+      std::vector<std::vector<double>> values = evaluate_together(tasks, time->size());
+      for (std::size_t t = 0; t < members.size(); ++t) {
+        Planned& p = group[members[t]];
+        const Cached entry{p.key, Channel::create(std::move(p.info), time, std::move(values[t])),
+                           p.serial};
+        ++evaluations;
+        p.twins.push_back(p.id);
+        for (const auto& node_id : p.twins) {
+          cache[node_id] = entry;
+          memo[node_id] = {entry.value, entry.serial};
+        }
+      }
+    }
   }
 
   // A value another node already computed from the same operation on the same input values: an
@@ -520,19 +638,19 @@ struct Graph::Impl {
     }
   }
 
-  ChannelPtr evaluate_expression(const Node& node, const std::vector<ChannelPtr>& children) {
-    const Expression& expression = *node.expression;
+  // The time base of an expression node's value: its inputs' (which must agree), or the log's.
+  TimeBasePtr expression_time_base(const Node& node, const std::vector<ValueInfo>& children) const {
     const std::string what = node.def != nullptr ? node.def->name : node.id;
     TimeBasePtr time;
     for (const auto& child : children) {
       if (!time) {
-        time = child->time_base();
-      } else if (child->time_base() != time) {
+        time = child.time;
+      } else if (child.time != time) {
         throw GraphError(fmt::format(
             "{}: channel '{}' reads channels on different time bases: '{}' ({}) and '{}' ({}); "
             "resample one onto the other first (operator 'resample'), or split the definition",
-            node.where.str(), what, children.front()->name(), describe_time_base(children.front()),
-            child->name(), describe_time_base(child)));
+            node.where.str(), what, children.front().name,
+            describe_time_base(children.front().time), child.name, describe_time_base(child.time)));
       }
     }
     if (!time) {
@@ -544,8 +662,15 @@ struct Graph::Impl {
       }
       time = inputs.channels().front()->time_base();
     }
+    return time;
+  }
+
+  // The name, unit and provenance of an expression node's value, after the unit checks.
+  ChannelInfo expression_info(const Node& node, const std::vector<ValueInfo>& children) {
+    const Expression& expression = *node.expression;
+    const std::string what = node.def != nullptr ? node.def->name : node.id;
     std::vector<std::string> units;
-    for (const auto& child : children) units.push_back(child->unit());
+    for (const auto& child : children) units.push_back(child.unit);
     const UnitCheck check = expression.check_units(units);
     for (const auto& problem : check.problems) warn(problem);
     if (node.def != nullptr && !node.def->unit.empty() && check.dimension) {
@@ -562,10 +687,6 @@ struct Graph::Impl {
                         describe(*check.dimension)));
       }
     }
-    std::vector<std::span<const double>> arrays;
-    for (const auto& child : children) arrays.push_back(child->values());
-    std::vector<double> values = expression.evaluate(arrays, time->size(), options.path);
-
     ChannelInfo info;
     info.name = what;
     if (node.def != nullptr) {
@@ -586,6 +707,20 @@ struct Graph::Impl {
       info.attributes["file"] = node.def->where.str();
       info.attributes["dialect"] = std::string(to_string(node.def->dialect));
     }
+    return info;
+  }
+
+  // An expression evaluated on its own (the muparser path, or bytecode without block kernels).
+  ChannelPtr evaluate_expression(const Node& node, const std::vector<ChannelPtr>& children) {
+    std::vector<ValueInfo> infos;
+    std::vector<std::span<const double>> arrays;
+    for (const auto& child : children) {
+      infos.push_back({child->name(), child->unit(), child->time_base()});
+      arrays.push_back(child->values());
+    }
+    const TimeBasePtr time = expression_time_base(node, infos);
+    ChannelInfo info = expression_info(node, infos);
+    std::vector<double> values = node.expression->evaluate(arrays, time->size(), options.path);
     return Channel::create(std::move(info), time, std::move(values));
   }
 };
@@ -697,8 +832,10 @@ ChannelPtr Graph::channel(std::string_view name) {
         "{} channels",
         name, did_you_mean(nearest_names(name, m.known_names())), m.inputs.size() + m.defs.size()));
   }
-  std::map<std::string, std::pair<ChannelPtr, std::uint64_t>> memo;
-  return m.value(std::string(name), memo).first;
+  Impl::Memo memo;
+  const std::string id(name);
+  if (!m.value(id, memo).first) m.flush(memo);
+  return memo.at(id).first;
 }
 
 Dataset Graph::evaluate(const std::vector<std::string>& outputs) {
@@ -706,7 +843,8 @@ Dataset Graph::evaluate(const std::vector<std::string>& outputs) {
   const std::vector<std::string> wanted = outputs.empty() ? definitions() : outputs;
   Dataset out(m.inputs.metadata());
   for (const auto& channel : m.inputs.channels()) out.add(channel);
-  std::map<std::string, std::pair<ChannelPtr, std::uint64_t>> memo;
+  Impl::Memo memo;
+  std::vector<std::string> evaluated;
   for (const auto& name : wanted) {
     if (m.inputs.contains(name)) continue;
     if (m.find_def(name) == nullptr) {
@@ -715,8 +853,11 @@ Dataset Graph::evaluate(const std::vector<std::string>& outputs) {
                       "lists the definitions",
                       name, did_you_mean(nearest_names(name, definitions()))));
     }
-    out.add(m.value(name, memo).first);
+    (void)m.value(name, memo);
+    evaluated.push_back(name);
   }
+  m.flush(memo);
+  for (const auto& name : evaluated) out.add(memo.at(name).first);
   return out;
 }
 

@@ -6,7 +6,9 @@ target_link_libraries(signal_bench PRIVATE mathchan::signal benchmark::benchmark
 # first python3 on PATH has none.
 find_package(Python3 COMPONENTS Interpreter)
 
-add_executable(expression_bench expression_bench.cpp)
+add_executable(expression_bench expression_bench.cpp fused_radius_baseline.cpp
+                                fused_radius_avx2.cpp)
+set_source_files_properties(fused_radius_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 target_link_libraries(expression_bench PRIVATE mathchan::engine fmt::fmt mathchan_warnings)
 target_include_directories(expression_bench SYSTEM PRIVATE
   $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -1,24 +1,28 @@
 // ns/sample of the app note's radius-a chain (angle_A, radius_b, radius_a from True_Head,
 // heading, velocity and YawRate), side by side in one run on one core: the memory-bandwidth
-// floor, fused C++ (libm cos and a vectorised cos), mathchan on its two evaluation paths, and
-// numpy when python3-numpy is installed.
-//   expression_bench [samples=10000000] [repeats=5] [reuse|fresh]
+// floor, fused C++ (libm cos; xsimd's vectorised cos for the best instruction set of the CPU,
+// into outputs allocated once and into new outputs each run), mathchan on its two evaluation
+// paths, and numpy when python3-numpy is installed.
+//   expression_bench [samples=10000000] [repeats=5]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <memory>
+#include <new>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
-#include <malloc.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
 
 #include <fmt/format.h>
-#include <xsimd/xsimd.hpp>
 
+#include "fused_radius.hpp"
 #include "mathchan/graph.hpp"
 
 namespace {
@@ -49,15 +53,32 @@ Inputs make_inputs(std::size_t n) {
   return in;
 }
 
-double best_seconds(int repeats, const std::function<void()>& run) {
+double system_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_stime.tv_sec) +
+         static_cast<double>(usage.ru_stime.tv_usec) * 1e-6;
+}
+
+// The best wall time of `repeats` runs, and the kernel's time per run on average (page faults
+// and the zeroing of new pages show there).
+struct Timing {
   double best = 1e300;
+  double system = 0.0;
+};
+
+Timing time_runs(int repeats, const std::function<void()>& run) {
+  Timing timing;
+  const double system_before = system_seconds();
   for (int r = 0; r < repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
     run();
-    best = std::min(
-        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    timing.best =
+        std::min(timing.best,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  return best;
+  timing.system = (system_seconds() - system_before) / repeats;
+  return timing;
 }
 
 struct Outputs {
@@ -87,27 +108,46 @@ void fused_libm(const Inputs& in, Outputs& out) {
   }
 }
 
-void fused_xsimd(const Inputs& in, Outputs& out) {
-  using Batch = xsimd::batch<double>;
-  const std::size_t n = in.speed.size();
-  const double k = 90.0 + std::atan(kDy / kDx) / kDeg;
-  std::size_t i = 0;
-  for (; i + Batch::size <= n; i += Batch::size) {
-    const Batch a = Batch(k) - (Batch::load_unaligned(&in.true_head[i]) -
-                                Batch::load_unaligned(&in.heading[i]));
-    const Batch b = (Batch::load_unaligned(&in.speed[i]) * Batch(0.2777)) /
-                    (Batch::load_unaligned(&in.yaw[i]) * Batch(0.0174));
-    a.store_unaligned(&out.angle_a[i]);
-    b.store_unaligned(&out.radius_b[i]);
-    xsimd::sqrt(Batch(kC * kC) + b * b - Batch(2.0 * kC) * b * xsimd::cos(a * Batch(kDeg)))
-        .store_unaligned(&out.radius_a[i]);
+FusedRadiusArrays arrays(const Inputs& in, double* angle_a, double* radius_b, double* radius_a) {
+  return {in.true_head.data(),
+          in.heading.data(),
+          in.speed.data(),
+          in.yaw.data(),
+          angle_a,
+          radius_b,
+          radius_a,
+          in.speed.size()};
+}
+
+// An uninitialised array of doubles on transparent huge pages where the system has them.
+class HugeArray {
+ public:
+  explicit HugeArray(std::size_t n) : bytes_(round_up(n * sizeof(double))) {
+    data_ = static_cast<double*>(std::aligned_alloc(kHugePage, bytes_));
+    if (data_ == nullptr) throw std::bad_alloc();
+    (void)madvise(data_, bytes_, MADV_HUGEPAGE);
   }
-  for (; i < n; ++i) {
-    const double a = k - (in.true_head[i] - in.heading[i]);
-    const double b = (in.speed[i] * 0.2777) / (in.yaw[i] * 0.0174);
-    out.angle_a[i] = a;
-    out.radius_b[i] = b;
-    out.radius_a[i] = std::sqrt(kC * kC + b * b - 2.0 * kC * b * std::cos(a * kDeg));
+  ~HugeArray() { std::free(data_); }
+  HugeArray(const HugeArray&) = delete;
+  HugeArray& operator=(const HugeArray&) = delete;
+  double* data() { return data_; }
+
+ private:
+  static constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  static std::size_t round_up(std::size_t bytes) {
+    return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  }
+  std::size_t bytes_;
+  double* data_ = nullptr;
+};
+
+bool has_avx2() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+
+void fused_xsimd(const FusedRadiusArrays& a) {
+  if (has_avx2()) {
+    fused_avx2::radius_chain(a);
+  } else {
+    fused_baseline::radius_chain(a);
   }
 }
 
@@ -133,12 +173,12 @@ mathchan::Dataset make_log(const Inputs& in) {
 }
 
 // The whole job as `mathchan eval` runs it: build the graph, evaluate the three channels.
-double mathchan_graph(const mathchan::Registry& registry, const mathchan::Dataset& log,
+Timing mathchan_graph(const mathchan::Registry& registry, const mathchan::Dataset& log,
                       const std::vector<mathchan::ChannelFile>& files,
                       mathchan::EvaluationPath path, int repeats, double& checksum) {
   mathchan::GraphOptions options;
   options.path = path;
-  return best_seconds(repeats, [&] {
+  return time_runs(repeats, [&] {
     mathchan::Graph graph(registry, log, files, options);
     const auto out = graph.evaluate({"angle_A", "radius_b", "radius_a"});
     checksum = (*out.at("radius_a"))[out.at("radius_a")->size() / 2];
@@ -150,43 +190,54 @@ double mathchan_graph(const mathchan::Registry& registry, const mathchan::Datase
 int main(int argc, char** argv) {
   // One core for every contestant (muparser's bulk mode would otherwise use OpenMP threads).
   setenv("OMP_NUM_THREADS", "1", 1);
-  // Keep freed blocks in the heap, so that every variant writes into memory already mapped (as
-  // the fused loops do) and the table compares arithmetic, not first-touch page faults.
-  const bool reuse = !(argc > 3 && std::string(argv[3]) == "fresh");
-  if (reuse) {
-    mallopt(M_MMAP_THRESHOLD, 1 << 30);
-    mallopt(M_TRIM_THRESHOLD, -1);
-  }
   const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 10'000'000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
   const Inputs in = make_inputs(n);
   Outputs out(n);
   auto per_sample = [n](double seconds) { return seconds * 1e9 / static_cast<double>(n); };
 
-  fmt::print("radius-a chain (angle_A, radius_b, radius_a), {} samples, best of {}, {}\n", n,
-             repeats, reuse ? "memory reused" : "fresh memory for every output");
-  fmt::print("{:<38} {:>10}\n", "variant", "ns/sample");
-  const double floor = per_sample(best_seconds(repeats, [&] { bandwidth_floor(in, out); }));
-  fmt::print("{:<38} {:>10.2f}\n", "bandwidth floor (4 reads, 3 writes)", floor);
-  fmt::print("{:<38} {:>10.2f}\n", "fused C++, libm cos",
-             per_sample(best_seconds(repeats, [&] { fused_libm(in, out); })));
+  fmt::print("radius-a chain (angle_A, radius_b, radius_a), {} samples, best of {}, one core\n", n,
+             repeats);
+  fmt::print("{:<44} {:>10} {:>16}\n", "variant", "ns/sample", "of which kernel");
+  auto row = [&](const std::string& name, const Timing& timing) {
+    fmt::print("{:<44} {:>10.2f} {:>16.2f}\n", name, per_sample(timing.best),
+               per_sample(timing.system));
+    return per_sample(timing.best);
+  };
+  const double floor = row("bandwidth floor (4 reads, 3 writes)",
+                           time_runs(repeats, [&] { bandwidth_floor(in, out); }));
+  row("fused C++, libm cos", time_runs(repeats, [&] { fused_libm(in, out); }));
   const double reference = out.radius_a[n / 2];
-  fmt::print("{:<38} {:>10.2f}\n", "fused C++, xsimd cos",
-             per_sample(best_seconds(repeats, [&] { fused_xsimd(in, out); })));
+  const std::string arch = has_avx2() ? "AVX2" : "baseline";
+  const double fused =
+      row(fmt::format("fused C++, xsimd cos ({})", arch), time_runs(repeats, [&] {
+            fused_xsimd(arrays(in, out.angle_a.data(), out.radius_b.data(), out.radius_a.data()));
+          }));
+  // A program that makes three new channels needs three new arrays, as mathchan does: their
+  // first touch (page faults, pages zeroed by the kernel) is part of the job. Like mathchan's,
+  // they ask for transparent huge pages.
+  const double fused_new =
+      row(fmt::format("fused C++, xsimd cos ({}), new outputs", arch), time_runs(repeats, [&] {
+            HugeArray a(n);
+            HugeArray b(n);
+            HugeArray c(n);
+            fused_xsimd(arrays(in, a.data(), b.data(), c.data()));
+            if (std::fabs(c.data()[n / 2] - reference) > 1e-9 * std::fabs(reference)) std::abort();
+          }));
 
   const mathchan::Registry registry;
   const mathchan::Dataset log = make_log(in);
   const auto files = mathchan::load_channel_files(
       {std::string(MATHCHAN_SOURCE_DIR) + "/channels/racelogic_radius_of_turn.ch"});
   double checksum = 0.0;
-  const double kernels = per_sample(mathchan_graph(
-      registry, log, files, mathchan::EvaluationPath::kBlockKernels, repeats, checksum));
-  fmt::print("{:<38} {:>10.2f}\n", "mathchan (graph, block kernels)", kernels);
+  const double kernels =
+      row("mathchan (graph, block kernels)",
+          mathchan_graph(registry, log, files, mathchan::EvaluationPath::kBlockKernels, repeats,
+                         checksum));
   const double check_kernels = checksum;
-  const double bulk =
-      per_sample(mathchan_graph(registry, log, files, mathchan::EvaluationPath::kMuparser,
-                                std::max(1, repeats / 2), checksum));
-  fmt::print("{:<38} {:>10.2f}\n", "muparser bulk (graph, muparser path)", bulk);
+  row("muparser bulk (graph, muparser path)",
+      mathchan_graph(registry, log, files, mathchan::EvaluationPath::kMuparser,
+                     std::max(1, repeats / 2), checksum));
   if (std::fabs(check_kernels - reference) > 1e-9 * std::fabs(reference) ||
       std::fabs(checksum - reference) > 1e-9 * std::fabs(reference)) {
     fmt::print("MISMATCH: fused {} mathchan {} muparser {}\n", reference, check_kernels, checksum);
@@ -204,16 +255,18 @@ int main(int argc, char** argv) {
       if (tab == std::string::npos) continue;
       const double value = std::strtod(text.c_str() + tab + 1, nullptr);
       if (text.substr(0, tab) == "numpy") numpy = value;
-      fmt::print("{:<38} {:>10.2f}\n", text.substr(0, tab), value);
+      fmt::print("{:<44} {:>10.2f} {:>16}\n", text.substr(0, tab), value, "-");
     }
     pclose(pipe);
   }
+  fmt::print(
+      "\nmathchan: {:.2f}x the bandwidth floor, {:.2f}x fused C++ ({:.2f}x with new "
+      "outputs)",
+      kernels / floor, kernels / fused, kernels / fused_new);
   if (numpy > 0.0) {
-    fmt::print("\nmathchan is {:.1f}x faster than numpy and {:.1f}x the bandwidth floor\n",
-               numpy / kernels, kernels / floor);
+    fmt::print(", {:.2f}x faster than numpy\n", numpy / kernels);
   } else {
-    fmt::print("\n(numpy not available) mathchan is {:.1f}x the bandwidth floor\n",
-               kernels / floor);
+    fmt::print("; numpy not available\n");
   }
   return 0;
 }

@@ -327,6 +327,59 @@ TEST(Expression, WrongArrayCountIsAnError) {
   EXPECT_THROW((void)e.evaluate(arrays, 3), ExpressionError);
 }
 
+TEST(Expression, EvaluatedTogetherAChainGivesWhatEachGivesAlone) {
+  const Inputs& in = inputs();
+  const std::size_t n = in.a.size();
+  const Expression first("a * 3 + 1", {});
+  const Expression second("sin(t) * b", {});
+  const Expression third("u - t / c", {});
+  // first alone is exact arithmetic: check it against C++ directly.
+  std::vector<std::span<const double>> arrays{in.a};
+  const auto t = first.evaluate(arrays, n, EvaluationPath::kBlockKernels);
+  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(ulp_distance(t[i], in.a[i] * 3 + 1), 0);
+  arrays = {t, in.b};
+  const auto u = second.evaluate(arrays, n, EvaluationPath::kBlockKernels);
+  arrays = {u, t, in.c};
+  const auto v = third.evaluate(arrays, n, EvaluationPath::kBlockKernels);
+
+  const std::vector<mathchan::ExpressionTask> tasks{
+      {&first, {{in.a, std::nullopt}}},
+      {&second, {{{}, 0}, {in.b, std::nullopt}}},
+      {&third, {{{}, 1}, {{}, 0}, {in.c, std::nullopt}}},
+  };
+  const auto together = mathchan::evaluate_together(tasks, n);
+  ASSERT_EQ(together.size(), 3u);
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(ulp_distance(together[0][i], t[i]), 0) << i;
+    ASSERT_EQ(ulp_distance(together[1][i], u[i]), 0) << i;
+    ASSERT_EQ(ulp_distance(together[2][i], v[i]), 0) << i;
+  }
+}
+
+TEST(Expression, EvaluatedTogetherRefusesWhatItCannotRun) {
+  const std::vector<double> x(10, 1.0);
+  const Expression add("a + 1", {});
+  const Expression ternary("a > 0 ? 1 : 2", {});
+  auto message = [&](const std::vector<mathchan::ExpressionTask>& tasks) -> std::string {
+    try {
+      (void)mathchan::evaluate_together(tasks, x.size());
+    } catch (const ExpressionError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_THAT(
+      message({{&add, {{{}, 0}}}}),
+      HasSubstr("'a + 1': input 'a' is the result of task 0, which is not an earlier task"));
+  EXPECT_THAT(message({{&add, {{x, std::nullopt}}}, {&add, {{{}, 1}}}}),
+              HasSubstr("task 1, which is not an earlier task"));
+  EXPECT_THAT(message({{&add, {}}}), HasSubstr("'a + 1' needs 1 input arrays, got 0"));
+  EXPECT_THAT(message({{&add, {{std::span<const double>(x).first(4), std::nullopt}}}}),
+              HasSubstr("'a + 1': input 'a' has 4 samples, expected 10"));
+  EXPECT_THAT(message({{&ternary, {{x, std::nullopt}}}}),
+              HasSubstr("uses a construct the block kernels do not run"));
+}
+
 TEST(ExpressionUnits, FlagsAddingSpeedToYawRate) {
   const Expression e("Speed + YawRate", {});
   const auto check = e.check_units({"km/h", "deg/s"});
@@ -378,6 +431,9 @@ TEST(Expression, VectorisedSineAndCosineStayWithinTwoUlpOfLibm) {
     x.push_back(quadrant(rng) * std::numbers::pi / 2 + tiny(rng));  // near the zeros
     x.push_back(quadrant(rng) * 90.0);                              // exact degrees
   }
+  // A slow sweep, as an angle channel changes: whole batches share a quadrant (one kernel
+  // polynomial), a few straddle two.
+  for (int i = 0; i < 20000; ++i) x.push_back(-500.0 + 0.05 * i);
   const std::vector<std::span<const double>> arrays{x};
   for (const char* text : {"sin(x)", "cos(x)"}) {
     for (const Dialect dialect : {Dialect::kStandard, Dialect::kVbox}) {

@@ -191,6 +191,53 @@ TEST(Graph, ComputesAnOperatorCallSharedBySeveralChannelsOnce) {
   EXPECT_EQ(g.channel("turn2")->name(), "turn2");
 }
 
+TEST(Graph, ChainAcrossAnOperatorCallOnBothPaths) {
+  Fixture f;
+  const std::string text =
+      "channel a = heading * 2\n"        // rises 4 deg per sample: 40 deg/s
+      "channel b = derivative(a) + a\n"  // reads a computed value through an operator
+      "channel c = b - a\n";
+  for (const auto path :
+       {mathchan::EvaluationPath::kBlockKernels, mathchan::EvaluationPath::kMuparser}) {
+    GraphOptions options;
+    options.path = path;
+    auto g = f.graph(text, options);
+    const Dataset out = g.evaluate({"c", "a"});
+    EXPECT_EQ(g.evaluations(), 4u);  // a, derivative, b, c
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      EXPECT_EQ((*out.at("a"))[i], 4.0 * static_cast<double>(i));
+      EXPECT_NEAR((*out.at("c"))[i], 40.0, 1e-9);
+    }
+    EXPECT_EQ(out.at("c")->name(), "c");
+  }
+}
+
+TEST(Graph, IdenticalArgumentsOfOneCallAreComputedOnce) {
+  Fixture f;
+  auto g = f.graph("channel p = scale(speed * 2, speed * 2)\n");
+  EXPECT_EQ((*g.channel("p"))[3], 144.0);  // (72 + 72) * 1
+  EXPECT_EQ(g.evaluations(), 3u);          // one "speed * 2", the call and p
+}
+
+TEST(Graph, ChannelsOnTwoTimeBasesInOneEvaluation) {
+  Fixture f;
+  Dataset log = make_log();
+  std::vector<double> slow(5);
+  for (std::size_t i = 0; i < slow.size(); ++i) slow[i] = static_cast<double>(i);
+  log.add(Channel::create(info("slow", "m"), TimeBase::uniform(5, 1.0), slow));
+  Graph g(f.registry, log,
+          {parse_channel_file("channel a = speed * 2\n"
+                              "channel s = slow + 1\n"
+                              "channel b = a + 1\n",
+                              "set.ch")});
+  const Dataset out = g.evaluate({"b", "s"});
+  ASSERT_EQ(out.at("b")->size(), kSamples);
+  ASSERT_EQ(out.at("s")->size(), 5u);
+  EXPECT_EQ((*out.at("b"))[7], 73.0);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ((*out.at("s"))[i], static_cast<double>(i) + 1);
+  EXPECT_EQ(g.evaluations(), 3u);
+}
+
 TEST(Graph, SharedCallsAreRecomputedWhenTheirInputChanges) {
   Fixture f;
   auto g = f.graph(

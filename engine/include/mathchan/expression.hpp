@@ -84,6 +84,8 @@ struct UnitCheck {
   std::vector<std::string> problems;  ///< e.g. adding km/h to deg/s; each names the place
 };
 
+struct ExpressionTask;
+
 /// A formula over channels, compiled once by muparser. Not copyable; movable. evaluate() may be
 /// called from several threads at once.
 class MATHCHAN_API Expression {
@@ -129,9 +131,34 @@ class MATHCHAN_API Expression {
   [[nodiscard]] SourceLocation location_of(std::size_t offset) const;
 
  private:
+  friend MATHCHAN_API std::vector<std::vector<double>> evaluate_together(
+      std::span<const ExpressionTask> tasks, std::size_t size);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// An input of an ExpressionTask: an array of samples, or the result of an earlier task of the
+/// same evaluate_together() call.
+struct TaskInput {
+  std::span<const double> samples;  ///< used when `task` is unset
+  std::optional<std::size_t> task;  ///< index of an earlier task
+};
+
+/// One expression of evaluate_together() with its inputs, one per variables() entry.
+struct ExpressionTask {
+  const Expression* expression = nullptr;
+  std::vector<TaskInput> inputs;
+};
+
+/// Evaluates several expressions over the same `size` samples in one pass on the block path:
+/// block by block, and within a block task by task, so a task that reads an earlier task's
+/// result reads the block just computed from cache instead of memory (a chain of channels such
+/// as angle A -> radius a costs one pass, not one per channel). The results, in task order, are
+/// those each Expression::evaluate gives on EvaluationPath::kBlockKernels. Throws
+/// ExpressionError when an expression has no block kernels, an input count or size is wrong, or
+/// a task reads itself or a later task.
+[[nodiscard]] MATHCHAN_API std::vector<std::vector<double>> evaluate_together(
+    std::span<const ExpressionTask> tasks, std::size_t size);
 
 /// Names of the functions an expression of `dialect` can call (for docs and suggestions).
 [[nodiscard]] MATHCHAN_API std::vector<std::string> expression_functions(Dialect dialect);
