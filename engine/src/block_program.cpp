@@ -13,7 +13,12 @@ namespace mathchan::detail {
 
 namespace {
 
-constexpr std::size_t kBlock = 512;
+// Samples per block. Small blocks keep every stack slot of every program of a run_together()
+// in L1 and interleave the input streams finely, so the computation of one block overlaps the
+// loads of the next (measured on the radius-a chain: 64 samples 9.5 ns/sample, 512 samples 12).
+constexpr std::size_t kBlock = 64;
+// Inputs are prefetched this many samples (8 KiB) ahead of the block being computed.
+constexpr std::size_t kPrefetchDistance = 1024;
 constexpr std::size_t kDoublesPerLine = 64 / sizeof(double);
 
 const FunctionDef* find_function(mu::generic_callable_type cb, Dialect dialect) {
@@ -194,9 +199,8 @@ void BlockProgram::run_together(const std::vector<Job>& jobs, std::size_t n) {
   }
   for (std::size_t start = 0; start < n; start += kBlock) {
     const std::size_t len = std::min(kBlock, n - start);
-    // The next block of every input read from memory is fetched while this one is computed.
-    const std::size_t ahead = std::min(n, start + kBlock);
-    const std::size_t ahead_end = std::min(n, ahead + kBlock);
+    const std::size_t ahead = std::min(n, start + kPrefetchDistance);
+    const std::size_t ahead_end = std::min(n, ahead + len);
     for (const double* input : streamed) {
       for (std::size_t i = ahead; i < ahead_end; i += kDoublesPerLine) {
         __builtin_prefetch(input + i);
