@@ -22,3 +22,10 @@ target_compile_definitions(expression_bench PRIVATE
 add_executable(log_read_bench log_read_bench.cpp)
 target_link_libraries(log_read_bench PRIVATE mathchan::engine benchmark::benchmark fmt::fmt
                                              mathchan_warnings)
+
+# Expression evaluation (both paths beside a fused C++ loop) and the graph evaluation of the
+# radius channel sets, ns/sample on one core.
+add_executable(graph_bench graph_bench.cpp)
+target_link_libraries(graph_bench PRIVATE mathchan::engine mathchan::signal mathchan::vehicle
+                                          benchmark::benchmark mathchan_warnings)
+target_compile_definitions(graph_bench PRIVATE MATHCHAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
