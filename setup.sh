@@ -70,6 +70,8 @@ case "$mode" in
     # Timings, never pass/fail; the machine should be otherwise idle.
     "$build_dir/bin/log_read_bench"
     "$build_dir/bin/expression_bench" 10000000 5
+    "$build_dir/bin/graph_bench" --benchmark_min_time=0.1 --benchmark_repetitions=3 \
+      --benchmark_report_aggregates_only=true
     /usr/bin/python3 tests/bench/signal_bench_scipy.py "$build_dir/bin/signal_bench"
     /usr/bin/python3 tests/bench/whole_job.py "$build_dir"
     ;;
