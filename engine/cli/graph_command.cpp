@@ -47,7 +47,9 @@ Command graph_command() {
             };
             auto o = std::make_shared<Options>();
             add_channel_file_option(app, o->files, "Channel file (repeatable)")->required();
-            app.add_option("log", o->log, "Log whose channels are the inputs (optional)")
+            app.add_option("log", o->log,
+                           "Log whose channels are the inputs (optional): names are then "
+                           "checked against it and its channels shown with their units")
                 ->type_name("LOG");
             app.add_option("--const", o->constants, "Override a constant: name=value")
                 ->type_name("NAME=VALUE");
@@ -58,10 +60,12 @@ Command graph_command() {
               for (const auto& text : o->constants) {
                 options.constants.insert(parse_constant_assignment(text));
               }
-              options.unresolved_as_inputs = true;
+              // Without a log every name that no file defines stands for an input channel.
+              options.unresolved_as_inputs = o->log.empty();
+              Dataset log = o->log.empty() ? Dataset{} : read_input_log(context, o->log);
               std::vector<ChannelFile> files = read_channel_files(context, o->files);
               const Stopwatch watch;
-              const Graph graph(context.registry, Dataset{}, std::move(files), options);
+              const Graph graph(context.registry, std::move(log), std::move(files), options);
               if (verbose(context)) {
                 const double seconds = watch.seconds();
                 std::map<std::string_view, std::size_t> kinds;

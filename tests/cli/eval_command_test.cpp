@@ -1,5 +1,6 @@
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -124,4 +125,28 @@ TEST(GraphCommand, WithALogResolvesItsChannels) {
   const auto r = run_cli({"graph", f.path, "-c", channel_file("racelogic_radius_of_turn.ch")});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("radius_b  (channel)  <- velocity, YawRate"));
+  // The log's channels are the input nodes, labelled with their units.
+  const auto json = run_cli(
+      {"graph", f.path, "-c", channel_file("racelogic_radius_of_turn.ch"), "--json"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  std::map<std::string, std::string> labels;
+  for (const auto& node : nlohmann::json::parse(json.out)) {
+    if (node["kind"] == "input") labels[node["id"]] = node["label"];
+  }
+  EXPECT_EQ(labels["velocity"], "km/h");
+  EXPECT_EQ(labels["YawRate"], "deg/s");
+}
+
+TEST(GraphCommand, WithALogAnUnknownChannelIsAnError) {
+  const auto f = circle_file();
+  const std::string file = f.dir + "/typo.ch";
+  std::ofstream(file) << "channel v = velocty * 2\n";
+  // Without a log the name can only be taken as an input channel.
+  const auto alone = run_cli({"graph", "-c", file});
+  EXPECT_EQ(alone.exit_code, 0) << alone.err;
+  EXPECT_THAT(alone.out, HasSubstr("v  (channel)  <- velocty"));
+  const auto r = run_cli({"graph", f.path, "-c", file});
+  EXPECT_EQ(r.exit_code, 5);
+  EXPECT_THAT(r.err,
+              HasSubstr("typo.ch:1:13: unknown channel 'velocty' (did you mean 'velocity'?)"));
 }
