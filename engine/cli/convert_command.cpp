@@ -25,15 +25,17 @@ Command convert_command() {
               WriteOptions options;
               options.csv_unit_row = !*no_units;
               options.inputs = {*input};
-              write_output(context, *output, "log", [&] { write_log(dataset, *output, options); });
               if (!context.quiet) {
                 for (const auto& w : dataset.metadata().warnings) {
                   context.err << labelled_message("warning", w);
                 }
-                context.err << fmt::format("mathchan: wrote '{}' ({} channels, {} samples)\n",
-                                           *output, dataset.size(),
-                                           dataset.empty() ? 0 : dataset.channels()[0]->size());
               }
+              write_output(
+                  context, *output,
+                  fmt::format(
+                      "log, {}, {}", count_text(dataset.size(), "channel"),
+                      count_text(dataset.empty() ? 0 : dataset.channels()[0]->size(), "sample")),
+                  [&] { write_log(dataset, *output, options); });
               return 0;
             };
           }};

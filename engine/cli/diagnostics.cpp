@@ -27,14 +27,18 @@ std::uintmax_t file_bytes(const std::string& path) {
 
 bool verbose(const Context& context) { return context.verbose && !context.quiet; }
 
-void note(const Context& context, std::string_view text) {
-  if (!verbose(context)) return;
+void say(const Context& context, std::string_view text) {
+  if (context.quiet) return;
   const std::string line = fmt::format("mathchan: {}", text);
   if (t_note_bar != nullptr) {
     t_note_bar->print_line(line);
   } else {
     context.err << line << '\n' << std::flush;
   }
+}
+
+void note(const Context& context, std::string_view text) {
+  if (verbose(context)) say(context, text);
 }
 
 NotesAbove::NotesAbove(ProgressBar& bar) : outside_(t_note_bar) { t_note_bar = &bar; }
@@ -111,10 +115,13 @@ void write_output(const Context& context, const std::string& path, std::string_v
                   const std::function<void()>& write) {
   const Stopwatch watch;
   write();
-  if (!verbose(context)) return;
+  if (!verbose(context)) {
+    say(context, fmt::format("wrote '{}' ({})", path, what));
+    return;
+  }
   const double seconds = watch.seconds();
-  note(context, fmt::format("wrote '{}' ({}, {}) in {:.3f} s", path, what,
-                            size_text(file_bytes(path)), seconds));
+  say(context, fmt::format("wrote '{}' ({}, {}) in {:.3f} s", path, what,
+                           size_text(file_bytes(path)), seconds));
 }
 
 std::string labelled_message(std::string_view label, std::string_view message) {

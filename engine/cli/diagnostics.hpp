@@ -24,6 +24,9 @@ class ProgressBar;
 /// and never break the bar. Never writes to stdout.
 void note(const Context& context, std::string_view text);
 
+/// Like note(), but without -q whether or not -v is on (what was written, for instance).
+void say(const Context& context, std::string_view text);
+
 /// While it lives, note() calls on this thread write through `bar` (run_batch holds one per
 /// item of work).
 class NotesAbove {
@@ -72,7 +75,8 @@ class Stopwatch {
 void note_evaluation(const Context& context, std::string_view log, std::string_view what,
                      std::size_t computations, double seconds);
 
-/// Runs `write`, which writes `path`, then notes "wrote 'PATH' (WHAT, SIZE) in T s".
+/// Runs `write`, which writes `path`, then says "wrote 'PATH' (WHAT)", with -v "wrote 'PATH'
+/// (WHAT, SIZE) in T s": the one announcement of every file a command writes.
 void write_output(const Context& context, const std::string& path, std::string_view what,
                   const std::function<void()>& write);
 

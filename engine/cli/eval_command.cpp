@@ -150,7 +150,6 @@ Command eval_command() {
                       name, channel.unit().empty() ? "-" : channel.unit(), channel.size(), s.min,
                       s.max, s.mean);
                 }
-                if (!o->output.empty()) table << "wrote " << o->output << '\n';
               }
               return 0;
             };

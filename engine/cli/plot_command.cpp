@@ -198,7 +198,6 @@ Command plot_command() {
           for (const auto& session : sessions) {
             print_log_warnings(context, session->path(), session->warnings());
           }
-          if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o->output);
           return 0;
         };
       }};

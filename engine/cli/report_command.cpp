@@ -183,8 +183,6 @@ Command report_command() {
               if (!written) {
                 context.err << fmt::format("mathchan: no log could be read; {} was not written\n",
                                            o->output);
-              } else if (!context.quiet) {
-                context.err << fmt::format("mathchan: wrote {}\n", o->output);
               }
               const bool any_failed = counts.failed > 0;
               return batch_exit_code(errors, any_failed);

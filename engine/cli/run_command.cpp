@@ -335,7 +335,6 @@ int run_batch_of_logs(const RunOptions& o, Context& context, const std::string& 
     } else {
       write_output(context, o.report, "HTML report of " + count_text(content.logs.size(), "log"),
                    [&] { write_report(content, o.report); });
-      if (!context.quiet) context.err << fmt::format("mathchan: wrote {}\n", o.report);
     }
   }
   return batch_exit_code(errors, counts.failed > 0);

@@ -135,15 +135,18 @@ int run_simulate(const SimulateOptions& o, Context& context) {
   const SimulationResult result = simulate(o.scenario, parse_sets(o.sets));
   note(context, fmt::format("simulated '{}' in {:.3f} s: {}", o.scenario, watch.seconds(),
                             describe_log(result.log)));
+  const auto& first = result.log.channels().front();
+  const std::size_t samples = first->size();
+  const double rate = first->time_base()->median_rate_hz();
+  write_output(
+      context, o.output,
+      fmt::format("log, {}, {} at {:g} Hz over {:g} s", count_text(result.log.size(), "channel"),
+                  count_text(samples, "sample"), rate, first->time_base()->duration()),
+      [&] { write_log(result.log, o.output); });
   if (!o.truth.empty()) {
     write_output(context, o.truth, "truth, " + count_text(result.truth.size(), "channel"),
                  [&] { write_log(result.truth, o.truth); });
   }
-  write_output(context, o.output, "log", [&] { write_log(result.log, o.output); });
-
-  const auto& first = result.log.channels().front();
-  const std::size_t samples = first->size();
-  const double rate = first->time_base()->median_rate_hz();
   if (o.json) {
     nlohmann::json summary = nlohmann::json::object();
     for (const auto& [name, value] : result.summary) {
@@ -161,14 +164,6 @@ int run_simulate(const SimulateOptions& o, Context& context) {
     out["truth"] = o.truth.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.truth);
     context.out << out.dump(2) << '\n';
     return static_cast<int>(ExitCode::kOk);
-  }
-  if (!context.quiet) {
-    context.err << fmt::format("wrote '{}': {} channels, {} samples at {:g} Hz ({:g} s)\n",
-                               o.output, result.log.size(), samples, rate,
-                               first->time_base()->duration());
-    if (!o.truth.empty()) {
-      context.err << fmt::format("wrote '{}': {} truth channels\n", o.truth, result.truth.size());
-    }
   }
   std::size_t width = 0;
   for (const auto& [name, value] : result.summary) width = std::max(width, name.size());

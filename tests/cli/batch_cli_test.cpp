@@ -121,7 +121,8 @@ TEST(BatchCli, ABrokenLogIsNamedAndTheOtherLogsAreStillReportedAndMeasured) {
   const auto r = run_cli({"report", dir + "/logs", "--script", script, "-o", dir + "/all.html"});
   EXPECT_EQ(r.exit_code, 3) << r.err;  // an input error wins over failed checks
   EXPECT_THAT(r.err, HasSubstr("mathchan: error: " + broken));
-  EXPECT_THAT(r.err, HasSubstr("mathchan: wrote " + dir + "/all.html"));
+  EXPECT_THAT(r.err, HasSubstr(fmt::format("mathchan: wrote '{}/all.html' (HTML report of {} logs)",
+                                           dir, logs.size() - 1)));
   std::istringstream summary(r.out);
   std::string line;
   std::getline(summary, line);

@@ -126,8 +126,8 @@ TEST(GraphCommand, WithALogResolvesItsChannels) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("radius_b  (channel)  <- velocity, YawRate"));
   // The log's channels are the input nodes, labelled with their units.
-  const auto json = run_cli(
-      {"graph", f.path, "-c", channel_file("racelogic_radius_of_turn.ch"), "--json"});
+  const auto json =
+      run_cli({"graph", f.path, "-c", channel_file("racelogic_radius_of_turn.ch"), "--json"});
   ASSERT_EQ(json.exit_code, 0) << json.err;
   std::map<std::string, std::string> labels;
   for (const auto& node : nlohmann::json::parse(json.out)) {

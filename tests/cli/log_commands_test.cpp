@@ -78,7 +78,8 @@ TEST(CliConvert, VboToCsvAndBack) {
   const std::string dir = mathchan::test::make_temp_dir();
   auto r = run_cli({"convert", input, dir + "/out.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("wrote '" + dir + "/out.csv' (55 channels, 1833 samples)"));
+  EXPECT_THAT(r.err,
+              HasSubstr("mathchan: wrote '" + dir + "/out.csv' (log, 55 channels, 1833 samples)"));
   r = run_cli({"convert", input, dir + "/out.vbo"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto original = mathchan::read_log(input);

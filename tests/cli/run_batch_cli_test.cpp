@@ -233,7 +233,7 @@ TEST_F(RunBatchCli, ReportOfABatchHoldsEveryRunAndPassesTheBrowserTest) {
   const auto r = run_cli(
       {"run", r79_script(), *dir_ + "/logs/trailer0[123].vbo", "--jobs", "2", "--report", out});
   EXPECT_EQ(r.exit_code, 1) << r.err;  // trailer02 grows 0.95 m
-  EXPECT_THAT(r.err, HasSubstr("mathchan: wrote " + out));
+  EXPECT_THAT(r.err, HasSubstr("mathchan: wrote '" + out + "' (HTML report of 3 logs)"));
   const auto seen = mathchan::test::check_report_in_browser(out, dir + "/shot.png");
   EXPECT_EQ(seen.at("consoleErrors").size(), 0U) << seen.at("consoleErrors").dump();
   EXPECT_EQ(seen.at("pageErrors").size(), 0U) << seen.at("pageErrors").dump();
