@@ -24,6 +24,7 @@
 
 #include "fused_radius.hpp"
 #include "mathchan/graph.hpp"
+#include "one_core.hpp"
 
 namespace {
 
@@ -189,7 +190,7 @@ Timing mathchan_graph(const mathchan::Registry& registry, const mathchan::Datase
 
 int main(int argc, char** argv) {
   // One core for every contestant (muparser's bulk mode would otherwise use OpenMP threads).
-  setenv("OMP_NUM_THREADS", "1", 1);
+  if (!run_on_one_core(argv, "expression_bench")) return 1;
   const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 10'000'000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
   const Inputs in = make_inputs(n);

@@ -20,10 +20,9 @@
 #include <utility>
 #include <vector>
 
-#include <unistd.h>
-
 #include "mathchan/expression.hpp"
 #include "mathchan/graph.hpp"
+#include "one_core.hpp"
 #include "signal/register_signal.hpp"
 #include "vehicle/register_vehicle.hpp"
 
@@ -450,15 +449,7 @@ BENCHMARK(RadiusOfTurnFusedLoop)->Apply(sizes);
 BENCHMARK(GraphRadiusOfTurn)->Apply(sizes);
 
 int main(int argc, char** argv) {
-  // libgomp reads OMP_NUM_THREADS when it is loaded, before main: restart with it set, so
-  // muparser's bulk mode runs on one core like every other contestant.
-  const char* threads = std::getenv("OMP_NUM_THREADS");
-  if (threads == nullptr || std::string_view(threads) != "1") {
-    setenv("OMP_NUM_THREADS", "1", 1);
-    execv("/proc/self/exe", argv);
-    std::perror("graph_bench: cannot restart itself with OMP_NUM_THREADS=1");
-    return 1;
-  }
+  if (!run_on_one_core(argv, "graph_bench")) return 1;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
