@@ -40,16 +40,16 @@ std::vector<ParamSpec> offset_params() {
 
 // The inputs in SI and ISO signs: V (m/s), r (rad/s), β_M (rad).
 struct PointInputs {
-  std::vector<double> speed;
-  std::vector<double> yaw_rate;
-  std::vector<double> sideslip;
+  ScaledSamples speed;
+  ScaledSamples yaw_rate;
+  ScaledSamples sideslip;
 };
 
 PointInputs read_point_inputs(const OperatorArgs& args) {
-  PointInputs in{scaled_values(*args.inputs.at(0)), iso_values(*args.inputs.at(1), kDegToRad), {}};
-  in.sideslip = args.inputs.at(2) ? iso_values(*args.inputs[2], kDegToRad)
-                                  : std::vector<double>(in.speed.size(), 0.0);
-  return in;
+  const ScaledSamples speed = scaled_samples(*args.inputs.at(0));
+  return {
+      speed, iso_samples(*args.inputs.at(1), kDegToRad),
+      args.inputs.at(2) ? iso_samples(*args.inputs[2], kDegToRad) : ScaledSamples(speed.size())};
 }
 
 // Velocity of P in body axes.

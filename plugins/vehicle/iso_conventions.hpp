@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <span>
 #include <vector>
 
 #include "mathchan/channel.hpp"
@@ -15,11 +17,36 @@ namespace mathchan::vehicle {
 /// constant, and only differences of it are used), kClockwisePositive and kRightPositive give −1.
 [[nodiscard]] double iso_sign(SignConvention convention) noexcept;
 
+/// A channel's samples times a factor, read in place (no copy): sample i is values[i] * factor,
+/// the same number the copying functions below store. Keeps a view: the channel must outlive it.
+class ScaledSamples {
+ public:
+  /// `size` samples that are all 0 (an optional input that is absent).
+  explicit ScaledSamples(std::size_t size) : size_(size) {}
+  ScaledSamples(std::span<const double> values, double factor)
+      : values_(values), size_(values.size()), factor_(factor) {}
+
+  [[nodiscard]] double operator[](std::size_t i) const noexcept {
+    return values_.empty() ? 0.0 : values_[i] * factor_;
+  }
+  [[nodiscard]] std::size_t size() const noexcept { return size_; }
+  [[nodiscard]] std::vector<double> to_vector() const;
+
+ private:
+  std::span<const double> values_;
+  std::size_t size_ = 0;
+  double factor_ = 0.0;
+};
+
 /// The channel's samples in ISO 8855 signs, times `scale` (e.g. π/180 for degrees to radians).
 /// NaN stays NaN.
-[[nodiscard]] std::vector<double> iso_values(const Channel& channel, double scale = 1.0);
+[[nodiscard]] ScaledSamples iso_samples(const Channel& channel, double scale = 1.0);
 
 /// The channel's samples times `scale`, for quantities without a direction (speed, distance).
+[[nodiscard]] ScaledSamples scaled_samples(const Channel& channel, double scale = 1.0);
+
+/// iso_samples() and scaled_samples() as new arrays, for code that changes them.
+[[nodiscard]] std::vector<double> iso_values(const Channel& channel, double scale = 1.0);
 [[nodiscard]] std::vector<double> scaled_values(const Channel& channel, double scale = 1.0);
 
 /// The paragraph every vehicle operator adds to its reference text.

@@ -24,8 +24,8 @@ InputSpec yaw_rate_input() {
 
 // κ = r/V (1/m, ISO: + for a left turn), NaN below min_speed or for a missing sample.
 std::vector<double> yaw_curvature(const OperatorArgs& args, double min_speed) {
-  const std::vector<double> v = scaled_values(*args.inputs.at(0));
-  const std::vector<double> r = iso_values(*args.inputs.at(1), kDegToRad);
+  const ScaledSamples v = scaled_samples(*args.inputs.at(0));
+  const ScaledSamples r = iso_samples(*args.inputs.at(1), kDegToRad);
   std::vector<double> kappa(v.size(), kNaN);
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (std::isfinite(v[i]) && std::isfinite(r[i]) && std::abs(v[i]) >= min_speed) {
@@ -35,12 +35,10 @@ std::vector<double> yaw_curvature(const OperatorArgs& args, double min_speed) {
   return kappa;
 }
 
-std::vector<double> radius_from_curvature(const std::vector<double>& kappa, double straight) {
-  std::vector<double> radius(kappa.size(), kNaN);
-  for (std::size_t i = 0; i < kappa.size(); ++i) {
-    if (std::isfinite(kappa[i]) && std::abs(kappa[i]) >= straight) radius[i] = 1.0 / kappa[i];
-  }
-  return radius;
+// R = 1/κ in place, NaN where the motion is straight.
+std::vector<double> radius_from_curvature(std::vector<double> kappa, double straight) {
+  for (double& k : kappa) k = std::isfinite(k) && std::abs(k) >= straight ? 1.0 / k : kNaN;
+  return kappa;
 }
 
 }  // namespace
