@@ -387,9 +387,6 @@ struct Graph::Impl {
     check_cycles();
   }
 
-  // A node's value with its serial; the value is null while the node is planned (see plan).
-  using Memo = std::map<std::string, std::pair<ChannelPtr, std::uint64_t>>;
-
   // A block-kernel expression node whose value is planned but not computed yet: the planned
   // nodes of one evaluation are computed together, block by block (flush), so a chain of
   // channels reads its intermediate values from cache instead of memory.
@@ -401,13 +398,19 @@ struct Graph::Impl {
     ChannelInfo info;
     std::vector<std::string> twins;  // nodes sharing the value (see shared_value)
   };
-  std::vector<Planned> planned;
-  std::map<std::string, std::size_t, std::less<>> planned_as;  // node id (or twin) -> planned
+
+  // One evaluate() or channel() call: each node's value with its serial (null while the node is
+  // planned) and the planned nodes, so nothing of a failed call is left for the next.
+  struct Evaluation {
+    std::map<std::string, std::pair<ChannelPtr, std::uint64_t>> values;
+    std::vector<Planned> planned;
+    std::map<std::string, std::size_t, std::less<>> planned_as;  // node id (or twin) -> planned
+  };
 
   // The value of a node with the serial of that value, computing what changed; a block-kernel
   // expression is only planned (null value) until flush() computes it.
-  std::pair<ChannelPtr, std::uint64_t> value(const std::string& id, Memo& memo) {
-    if (const auto it = memo.find(id); it != memo.end()) return it->second;
+  std::pair<ChannelPtr, std::uint64_t> value(const std::string& id, Evaluation& run) {
+    if (const auto it = run.values.find(id); it != run.values.end()) return it->second;
     const Node& node = nodes.at(id);
     if (node.kind == Kind::kInput) {
       if (!inputs.contains(id)) {
@@ -417,7 +420,7 @@ struct Graph::Impl {
                         node.where.str(), id));
       }
       auto result = std::make_pair(inputs.find(id), input_serials[id]);
-      memo[id] = result;
+      run.values[id] = result;
       return result;
     }
     std::string key = node.signature;
@@ -427,38 +430,38 @@ struct Graph::Impl {
         key += "|-";
         continue;
       }
-      const auto [channel, serial] = value(child, memo);
+      const auto [channel, serial] = value(child, run);
       waits_for_plan |= channel == nullptr;
       key += fmt::format("|{}", serial);
     }
     Cached& cached = cache[id];
     if (cached.value && cached.key == key) {
-      memo[id] = {cached.value, cached.serial};
-      return memo[id];
+      run.values[id] = {cached.value, cached.serial};
+      return run.values[id];
     }
     if (const Cached* twin = shared_value(id, node, key)) {
       cached = *twin;
-      memo[id] = {cached.value, cached.serial};
-      return memo[id];
+      run.values[id] = {cached.value, cached.serial};
+      return run.values[id];
     }
-    if (const auto twin = planned_twin(id, node, key)) {
-      planned[*twin].twins.push_back(id);
-      planned_as[id] = *twin;
-      memo[id] = {nullptr, planned[*twin].serial};
-      return memo[id];
+    if (const auto twin = planned_twin(id, node, key, run)) {
+      run.planned[*twin].twins.push_back(id);
+      run.planned_as[id] = *twin;
+      run.values[id] = {nullptr, run.planned[*twin].serial};
+      return run.values[id];
     }
-    if (runs_block_wise(node)) return plan(id, node, std::move(key), memo);
-    if (waits_for_plan) flush(memo);
+    if (runs_block_wise(node)) return plan(id, node, std::move(key), run);
+    if (waits_for_plan) flush(run);
     std::vector<ChannelPtr> children;
     for (const auto& child : node.children) {
-      children.push_back(child.empty() ? nullptr : memo.at(child).first);
+      children.push_back(child.empty() ? nullptr : run.values.at(child).first);
     }
     ChannelPtr result = compute(node, children);
     ++evaluations;
     cache[id] = Cached{key, result, next_serial++};
     computed_under[key] = id;
-    memo[id] = {result, cache[id].serial};
-    return memo[id];
+    run.values[id] = {result, cache[id].serial};
+    return run.values[id];
   }
 
   bool runs_block_wise(const Node& node) const {
@@ -468,12 +471,12 @@ struct Graph::Impl {
 
   // A planned node of the same kind of value under the same key (see shared_value).
   std::optional<std::size_t> planned_twin(const std::string& id, const Node& node,
-                                          const std::string& key) const {
+                                          const std::string& key, const Evaluation& run) const {
     if (node.kind == Kind::kChannel) return std::nullopt;
     const auto it = computed_under.find(key);
     if (it == computed_under.end() || it->second == id) return std::nullopt;
-    const auto at = planned_as.find(it->second);
-    if (at == planned_as.end() || planned[at->second].key != key) return std::nullopt;
+    const auto at = run.planned_as.find(it->second);
+    if (at == run.planned_as.end() || run.planned[at->second].key != key) return std::nullopt;
     return at->second;
   }
 
@@ -483,18 +486,18 @@ struct Graph::Impl {
     std::string unit;
     TimeBasePtr time;
   };
-  ValueInfo value_info(const std::string& child, const Memo& memo) const {
-    if (const ChannelPtr& channel = memo.at(child).first) {
+  ValueInfo value_info(const std::string& child, const Evaluation& run) const {
+    if (const ChannelPtr& channel = run.values.at(child).first) {
       return {channel->name(), channel->unit(), channel->time_base()};
     }
-    const Planned& p = planned[planned_as.at(child)];
+    const Planned& p = run.planned[run.planned_as.at(child)];
     return {p.info.name, p.info.unit, p.time};
   }
 
   std::pair<ChannelPtr, std::uint64_t> plan(const std::string& id, const Node& node,
-                                            std::string key, Memo& memo) {
+                                            std::string key, Evaluation& run) {
     std::vector<ValueInfo> children;
-    for (const auto& child : node.children) children.push_back(value_info(child, memo));
+    for (const auto& child : node.children) children.push_back(value_info(child, run));
     Planned p;
     p.id = id;
     p.time = expression_time_base(node, children);
@@ -502,18 +505,18 @@ struct Graph::Impl {
     p.key = std::move(key);
     p.serial = next_serial++;
     computed_under[p.key] = id;
-    planned_as[id] = planned.size();
-    memo[id] = {nullptr, p.serial};
-    planned.push_back(std::move(p));
-    return memo[id];
+    run.planned_as[id] = run.planned.size();
+    run.values[id] = {nullptr, p.serial};
+    run.planned.push_back(std::move(p));
+    return run.values[id];
   }
 
   // Computes the planned nodes: one pass over the samples per time base.
-  void flush(Memo& memo) {
-    std::vector<Planned> group = std::move(planned);
-    const std::map<std::string, std::size_t, std::less<>> index = std::move(planned_as);
-    planned.clear();
-    planned_as.clear();
+  void flush(Evaluation& run) {
+    std::vector<Planned> group = std::move(run.planned);
+    const std::map<std::string, std::size_t, std::less<>> index = std::move(run.planned_as);
+    run.planned.clear();
+    run.planned_as.clear();
     std::vector<bool> done(group.size(), false);
     for (std::size_t first = 0; first < group.size(); ++first) {
       if (done[first]) continue;
@@ -526,7 +529,7 @@ struct Graph::Impl {
         const Node& node = nodes.at(group[k].id);
         ExpressionTask task{node.expression.get(), {}};
         for (const auto& child : node.children) {
-          if (const ChannelPtr& channel = memo.at(child).first) {
+          if (const ChannelPtr& channel = run.values.at(child).first) {
             task.inputs.push_back({channel->values(), std::nullopt});
           } else {
             task.inputs.push_back({{}, task_of.at(index.at(child))});
@@ -546,7 +549,7 @@ struct Graph::Impl {
         p.twins.push_back(p.id);
         for (const auto& node_id : p.twins) {
           cache[node_id] = entry;
-          memo[node_id] = {entry.value, entry.serial};
+          run.values[node_id] = {entry.value, entry.serial};
         }
       }
     }
@@ -832,10 +835,10 @@ ChannelPtr Graph::channel(std::string_view name) {
         "{} channels",
         name, did_you_mean(nearest_names(name, m.known_names())), m.inputs.size() + m.defs.size()));
   }
-  Impl::Memo memo;
+  Impl::Evaluation run;
   const std::string id(name);
-  if (!m.value(id, memo).first) m.flush(memo);
-  return memo.at(id).first;
+  if (!m.value(id, run).first) m.flush(run);
+  return run.values.at(id).first;
 }
 
 Dataset Graph::evaluate(const std::vector<std::string>& outputs) {
@@ -843,7 +846,7 @@ Dataset Graph::evaluate(const std::vector<std::string>& outputs) {
   const std::vector<std::string> wanted = outputs.empty() ? definitions() : outputs;
   Dataset out(m.inputs.metadata());
   for (const auto& channel : m.inputs.channels()) out.add(channel);
-  Impl::Memo memo;
+  Impl::Evaluation run;
   std::vector<std::string> evaluated;
   for (const auto& name : wanted) {
     if (m.inputs.contains(name)) continue;
@@ -853,11 +856,11 @@ Dataset Graph::evaluate(const std::vector<std::string>& outputs) {
                       "lists the definitions",
                       name, did_you_mean(nearest_names(name, definitions()))));
     }
-    (void)m.value(name, memo);
+    (void)m.value(name, run);
     evaluated.push_back(name);
   }
-  m.flush(memo);
-  for (const auto& name : evaluated) out.add(memo.at(name).first);
+  m.flush(run);
+  for (const auto& name : evaluated) out.add(run.values.at(name).first);
   return out;
 }
 

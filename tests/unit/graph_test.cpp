@@ -238,6 +238,24 @@ TEST(Graph, ChannelsOnTwoTimeBasesInOneEvaluation) {
   EXPECT_EQ(g.evaluations(), 3u);
 }
 
+TEST(Graph, AFailedEvaluationLeavesNothingPlannedBehind) {
+  Fixture f;
+  Dataset log = make_log();
+  log.add(
+      Channel::create(info("slow", "m"), TimeBase::uniform(5, 1.0), std::vector<double>(5, 1.0)));
+  Graph g(f.registry, log,
+          {parse_channel_file("channel a = speed * 2\n"
+                              "channel bad = speed + slow\n"
+                              "channel c = heading * 3\n",
+                              "set.ch")});
+  // a is planned, then bad fails its time-base check before anything is computed.
+  EXPECT_THROW((void)g.evaluate({"a", "bad"}), GraphError);
+  EXPECT_EQ(g.evaluations(), 0u);
+  const Dataset out = g.evaluate({"c"});
+  EXPECT_EQ((*out.at("c"))[5], 30.0);
+  EXPECT_EQ(g.evaluations(), 1u);  // c only: nothing of the failed evaluation is computed
+}
+
 TEST(Graph, SharedCallsAreRecomputedWhenTheirInputChanges) {
   Fixture f;
   auto g = f.graph(
