@@ -514,6 +514,9 @@ std::vector<std::vector<double>> evaluate_together(std::span<const ExpressionTas
   std::vector<std::vector<double>> results(tasks.size());
   std::vector<detail::BlockProgram::Job> jobs;
   for (std::size_t t = 0; t < tasks.size(); ++t) {
+    if (tasks[t].expression == nullptr) {
+      throw ExpressionError(fmt::format("task {} has no expression; give every task one", t));
+    }
     const Expression& expression = *tasks[t].expression;
     const Expression::Impl& m = *expression.impl_;
     if (!m.program.runnable()) {

@@ -378,6 +378,8 @@ TEST(Expression, EvaluatedTogetherRefusesWhatItCannotRun) {
               HasSubstr("'a + 1': input 'a' has 4 samples, expected 10"));
   EXPECT_THAT(message({{&ternary, {{x, std::nullopt}}}}),
               HasSubstr("uses a construct the block kernels do not run"));
+  EXPECT_THAT(message({{&add, {{x, std::nullopt}}}, {nullptr, {}}}),
+              HasSubstr("task 1 has no expression"));
 }
 
 TEST(ExpressionUnits, FlagsAddingSpeedToYawRate) {
