@@ -222,6 +222,9 @@ void BlockProgram::run_together(const std::vector<Job>& jobs, std::size_t n) {
 
 namespace {
 
+// The largest exponent of a base unit the check follows (m^1000).
+constexpr double kMaxUnitExponent = 1000.0;
+
 // A dimension during the check: unknown (an input without a known unit), or known; numbers are
 // "free" and take whatever dimension they meet.
 struct DimEntry {
@@ -436,8 +439,16 @@ UnitCheck BlockProgram::check_units(const std::vector<std::string>& units,
               out.free = true;
               out.dim = Dimension{};
             } else if (x.dim && y.value && std::trunc(*y.value) == *y.value) {
-              out.dim = *x.dim;
-              for (int& e : out.dim->exponents) e *= static_cast<int>(*y.value);
+              // A whole power multiplies the exponents; one beyond any unit (m^1e32) leaves
+              // the dimension unknown rather than overflowing.
+              Dimension powered = *x.dim;
+              bool fits = true;
+              for (int& e : powered.exponents) {
+                const double exponent = e * *y.value;
+                fits = fits && std::fabs(exponent) <= kMaxUnitExponent;
+                if (fits) e = static_cast<int>(exponent);
+              }
+              if (fits) out.dim = powered;
             } else if (x.dim && !is_number(*x.dim)) {
               check.problems.push_back(fmt::format("'{}' ({}) is raised to a non-integer power",
                                                    x.label, describe(*x.dim)));

@@ -408,6 +408,18 @@ TEST(ExpressionUnits, NumbersAdaptAndSquareRootsHalve) {
   EXPECT_EQ(check.dimension->exponents[0], 1);
 }
 
+TEST(ExpressionUnits, WholePowersMultiplyTheExponentsUpToAnyRealUnit) {
+  const auto cubed = Expression("a^3 * b", {}).check_units({"m", "s"});
+  ASSERT_TRUE(cubed.dimension.has_value());
+  EXPECT_EQ(cubed.dimension->exponents[0], 3);  // m^3 s
+  // A power beyond any unit leaves the dimension unknown (and must not overflow).
+  for (const char* text : {"a^1e32", "(a^100)^100", "a^-1e300"}) {
+    const auto check = Expression(text, {}).check_units({"m"});
+    EXPECT_FALSE(check.dimension.has_value()) << text;
+    EXPECT_TRUE(check.problems.empty()) << text;
+  }
+}
+
 TEST(ExpressionUnits, TrigOfASpeedIsFlagged) {
   const Expression e("cos(Speed)", {});
   const auto check = e.check_units({"km/h"});
