@@ -775,11 +775,17 @@ Graph::Graph(const Registry& registry, Dataset inputs, std::vector<ChannelFile> 
     for (const auto& def : file.channels) m.defs.push_back(def);
   }
   for (const auto& constant : m.constants) {
+    // Files that agree on a constant (the same value and unit, e.g. the point of interest dx,
+    // dy of both shipped radius files) share it; --const then sets it for all of them.
     if (const auto it = constants_seen.find(constant.name); it != constants_seen.end()) {
+      const ConstantDef& first = *it->second;
+      if (first.value == constant.value && first.unit == constant.unit) continue;
       throw GraphError(fmt::format(
-          "{}: constant '{}' is defined twice: at {} and at {}; rename "
-          "or remove one",
-          constant.where.str(), constant.name, it->second->where.str(), constant.where.str()));
+          "{}: constant '{}' is defined twice with different values: {}{} here and {}{} at {}; "
+          "give both the same value, or rename one",
+          constant.where.str(), constant.name, constant.value,
+          constant.unit.empty() ? "" : " " + constant.unit, first.value,
+          first.unit.empty() ? "" : " " + first.unit, first.where.str()));
     }
     constants_seen[constant.name] = &constant;
     m.constant_values[constant.name] = constant.value;

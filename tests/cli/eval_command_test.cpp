@@ -120,6 +120,36 @@ TEST(EvalCommand, RefusesToOverwriteTheInput) {
   EXPECT_THAT(r.err, HasSubstr("it is one of the inputs"));
 }
 
+TEST(EvalCommand, BothShippedRadiusFilesTogetherShareThePointOfInterest) {
+  const auto f = circle_file();
+  auto mean_of = [&](const std::vector<std::string>& extra, const std::string& channel) {
+    std::vector<std::string> args{"eval",  f.path,
+                                  "-c",    channel_file("racelogic_radius_of_turn.ch"),
+                                  "-c",    channel_file("radius_of_turn.ch"),
+                                  "--json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    for (const auto& c : nlohmann::json::parse(r.out)) {
+      if (c["name"] == channel) return c["mean"].get<double>();
+    }
+    ADD_FAILURE() << channel << " not evaluated";
+    return 0.0;
+  };
+  // The app note's radius a and the exact radius at the same point agree within the 0.28 %
+  // the app note's constants cost (the circle is clockwise, as the verbatim form needs), and
+  // one --const moves the point for both files.
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{},
+        std::vector<std::string>{"--const", "dx=1.5", "--const", "c=1.921"}}) {
+    const double app_note = mean_of(extra, "radius_a");
+    const double exact = std::fabs(mean_of(extra, "radius_poi"));
+    EXPECT_NEAR(app_note / exact, 1.0028, 0.002) << (extra.empty() ? "defaults" : "moved");
+  }
+  EXPECT_GT(std::fabs(mean_of({}, "radius_poi") - mean_of({"--const", "dx=1.5"}, "radius_poi")),
+            0.1);
+}
+
 TEST(GraphCommand, WithALogResolvesItsChannels) {
   const auto f = circle_file();
   const auto r = run_cli({"graph", f.path, "-c", channel_file("racelogic_radius_of_turn.ch")});

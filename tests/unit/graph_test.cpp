@@ -283,6 +283,28 @@ TEST(Graph, ConstOverridesReplaceFileConstants) {
   EXPECT_EQ(g.channel("a")->info().attributes.at("parameters"), "k=10");
 }
 
+TEST(Graph, FilesThatAgreeOnAConstantShareIt) {
+  Fixture f;
+  const auto one = parse_channel_file("const dx[m] = 2\nchannel a = speed + dx\n", "one.ch");
+  const auto two = parse_channel_file("const dx[m] = 2\nchannel b = yaw * dx\n", "two.ch");
+  GraphOptions options;
+  options.constants["dx"] = 3.0;
+  Graph g(f.registry, make_log(), {one, two}, options);
+  EXPECT_EQ((*g.channel("a"))[0], 39.0);  // 36 + 3
+  EXPECT_EQ((*g.channel("b"))[0], 54.0);  // 18 * 3
+  const auto other = parse_channel_file("const dx[m] = 2.5\nchannel b = yaw * dx\n", "two.ch");
+  try {
+    Graph bad(f.registry, make_log(), {one, other});
+    ADD_FAILURE() << "no error";
+  } catch (const GraphError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("two.ch:1:1: constant 'dx' is defined twice with different "
+                                    "values: 2.5 m here and 2 m at one.ch:1:1; give both the "
+                                    "same value, or rename one"));
+  }
+  const auto unit = parse_channel_file("const dx[km] = 2\nchannel b = yaw * dx\n", "two.ch");
+  EXPECT_THROW(Graph(f.registry, make_log(), {one, unit}), GraphError);
+}
+
 TEST(Graph, UnknownConstOverrideNamesTheKnownOnes) {
   GraphOptions options;
   options.constants = {{"kk", 1.0}};
