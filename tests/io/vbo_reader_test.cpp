@@ -232,6 +232,32 @@ TEST(VboReader, QuirksOfWindows1252AndFixedWidthNumbers) {
   EXPECT_EQ(d.metadata().comments[1], "Log Rate (Hz) : 10.00");
 }
 
+TEST(VboReader, ASatellitesFieldThatIsNoWholeCountGivesNoCount) {
+  const std::string path = mathchan::test::make_temp_dir() + "/sats.vbo";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "[header]\r\nsatellites\r\ntime\r\n\r\n[column names]\r\nsats time\r\n\r\n"
+           "[data]\r\n"
+           "078 100000.00\r\n"
+           "+1.4E+27 100000.10\r\n"
+           "-001 100000.20\r\n"
+           "007.5 100000.30\r\n"
+           "206 100000.40\r\n";
+  }
+  const Dataset d = read_log(path);
+  const auto count = d.at("sats_count")->values();
+  const auto brake = d.at("brake_trigger")->values();
+  ASSERT_EQ(count.size(), 5u);
+  EXPECT_EQ(count[0], 14.0);
+  EXPECT_EQ(brake[0], 1.0);
+  for (std::size_t i = 1; i <= 3; ++i) {
+    EXPECT_TRUE(std::isnan(count[i])) << i;
+    EXPECT_TRUE(std::isnan(brake[i])) << i;
+  }
+  EXPECT_EQ(count[4], 14.0);
+  EXPECT_EQ(d.at("dgps")->values()[4], 1.0);
+}
+
 TEST(VboReader, MissingColumnNamesFallBackToHeaderWithMixedLineEnds) {
   const Dataset d = read_log(fixture("utf8_no_column_names.vbo"));
   EXPECT_EQ(d.metadata().attributes.at("encoding"), "utf-8");

@@ -41,6 +41,9 @@ namespace mathchan::io {
 
 namespace {
 
+// The largest satellites field decoded (VBOX writes three digits: the count plus flag bits).
+constexpr double kMaxSatsField = 65535.0;
+
 void make_names_unique(std::vector<ColumnSpec>& specs, FileMetadata& meta) {
   std::set<std::string> taken;
   std::map<std::string, std::size_t> first_column;
@@ -152,7 +155,9 @@ void add_standard_channels(Dataset& dataset,
       std::vector<double> brake(v.size());
       std::vector<double> dgps(v.size());
       for (std::size_t i = 0; i < v.size(); ++i) {
-        if (!std::isfinite(v[i]) || v[i] < 0) {
+        // The field is a whole number of satellites (with VBOX's flag bits); anything else is
+        // no count at all.
+        if (!std::isfinite(v[i]) || v[i] < 0 || v[i] > kMaxSatsField || std::trunc(v[i]) != v[i]) {
           count[i] = brake[i] = dgps[i] = std::nan("");
           continue;
         }
