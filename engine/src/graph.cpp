@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -469,13 +470,12 @@ struct Graph::Impl {
            options.path != EvaluationPath::kMuparser && node.expression->has_block_kernels();
   }
 
-  // A planned node of the same kind of value under the same key (see shared_value).
+  // A planned node whose value this one shares (see shared_value).
   std::optional<std::size_t> planned_twin(const std::string& id, const Node& node,
                                           const std::string& key, const Evaluation& run) const {
-    if (node.kind == Kind::kChannel) return std::nullopt;
-    const auto it = computed_under.find(key);
-    if (it == computed_under.end() || it->second == id) return std::nullopt;
-    const auto at = run.planned_as.find(it->second);
+    const std::string* other = twin_id(id, node, key);
+    if (other == nullptr) return std::nullopt;
+    const auto at = run.planned_as.find(*other);
     if (at == run.planned_as.end() || run.planned[at->second].key != key) return std::nullopt;
     return at->second;
   }
@@ -513,16 +513,14 @@ struct Graph::Impl {
 
   // Computes the planned nodes: one pass over the samples per time base.
   void flush(Evaluation& run) {
-    std::vector<Planned> group = std::move(run.planned);
-    const std::map<std::string, std::size_t, std::less<>> index = std::move(run.planned_as);
-    run.planned.clear();
-    run.planned_as.clear();
+    std::vector<Planned> group = std::exchange(run.planned, {});
+    const auto index = std::exchange(run.planned_as, {});
+    std::vector<std::size_t> task_of(group.size());  // planned node -> its task in its pass
     std::vector<bool> done(group.size(), false);
     for (std::size_t first = 0; first < group.size(); ++first) {
       if (done[first]) continue;
       const TimeBasePtr time = group[first].time;
       std::vector<std::size_t> members;  // in plan order, so a node follows what it reads
-      std::map<std::size_t, std::size_t> task_of;
       std::vector<ExpressionTask> tasks;
       for (std::size_t k = first; k < group.size(); ++k) {
         if (done[k] || group[k].time != time) continue;
@@ -532,7 +530,7 @@ struct Graph::Impl {
           if (const ChannelPtr& channel = run.values.at(child).first) {
             task.inputs.push_back({channel->values(), std::nullopt});
           } else {
-            task.inputs.push_back({{}, task_of.at(index.at(child))});
+            task.inputs.push_back({{}, task_of[index.at(child)]});
           }
         }
         task_of[k] = tasks.size();
@@ -555,14 +553,22 @@ struct Graph::Impl {
     }
   }
 
-  // A value another node already computed from the same operation on the same input values: an
-  // operator call, conversion or argument expression written in several channels is computed
-  // once. Channel nodes are not shared: each carries its own name and provenance.
-  const Cached* shared_value(const std::string& id, const Node& node, const std::string& key) {
+  // The other node whose value was computed or planned under `key`: an operator call,
+  // conversion or argument expression written in several channels is computed once. Channel
+  // nodes are not shared: each carries its own name and provenance.
+  const std::string* twin_id(const std::string& id, const Node& node,
+                             const std::string& key) const {
     if (node.kind == Kind::kChannel) return nullptr;
     const auto it = computed_under.find(key);
-    if (it == computed_under.end() || it->second == id) return nullptr;
-    const Cached& entry = cache.at(it->second);
+    return it == computed_under.end() || it->second == id ? nullptr : &it->second;
+  }
+
+  // A value another node already computed from the same operation on the same input values
+  // (checked: that node may have been recomputed since).
+  const Cached* shared_value(const std::string& id, const Node& node, const std::string& key) {
+    const std::string* other = twin_id(id, node, key);
+    if (other == nullptr) return nullptr;
+    const Cached& entry = cache.at(*other);
     return entry.value && entry.key == key ? &entry : nullptr;
   }
 
